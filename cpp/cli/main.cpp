@@ -1,0 +1,196 @@
+// modus: build motion graphs and plan scenarios from files.
+// Exit codes: 0 solved / done, 1 no solution within the limits, 2 bad input, 3 internal error.
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "arguments.hpp"
+#include "modus/bvh.hpp"
+#include "modus/input_error.hpp"
+#include "modus/manifest_json.hpp"
+#include "modus/mannequin_glb.hpp"
+#include "modus/motion_import.hpp"
+#include "modus/planning_session.hpp"
+#include "modus/report_json.hpp"
+#include "modus/scene_json.hpp"
+
+#ifndef MODUS_SOURCE_DIR
+#define MODUS_SOURCE_DIR "."
+#endif
+
+namespace fs = std::filesystem;
+using modus::InputError;
+using modus::cli::Arguments;
+using modus::cli::UsageError;
+
+namespace {
+
+const char* kUsage = R"(usage:
+  modus graph [--bvh FILE ...] [--manifest FILE] [--threshold M] [--json]
+  modus plan SCENE.json [--bvh FILE ...] [--manifest FILE] [--seed N] [--time-limit SECONDS]
+             [--goal X,Z] [--bvh-out FILE] [--json]
+  modus mannequin --out FILE.glb [--bvh FILE ...] [--manifest FILE]
+  modus help
+
+The database is the manifest's clips (default: assets/mocap/cmu69.json, data in data/mocap/),
+or the BVH files given with --bvh, which replace it.
+Exit codes: 0 done, 1 no solution within the limits, 2 bad input, 3 internal error.
+)";
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot read the file (" + std::string(std::strerror(errno)) + ")");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_file(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out || !out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())))
+    throw InputError(path, 0, "cannot write the file");
+}
+
+// The repository root: MODUS_ROOT, else the source tree this binary was built from.
+fs::path repository_root() {
+  if (const char* env = std::getenv("MODUS_ROOT")) return env;
+  return MODUS_SOURCE_DIR;
+}
+
+void load_database(modus::PlanningSession& session, const Arguments& args, bool quiet) {
+  const auto bvh = args.all("bvh");
+  if (!bvh.empty()) {
+    for (const std::string& path : bvh) session.add_clip(path, fs::path(path).stem().string(), read_file(path));
+  } else {
+    const std::string manifest_path = args.value("manifest", (repository_root() / "assets/mocap/cmu69.json").string());
+    const modus::Manifest m = modus::parse_manifest_json(read_file(manifest_path), manifest_path);
+    const fs::path dir = repository_root() / m.data_dir;
+    for (const modus::ManifestClip& c : m.clips) {
+      const fs::path file = dir / c.file;
+      if (!fs::exists(file))
+        throw InputError(file.string(), 0, "missing: run `make data` (or `make test`) to set up the default database");
+      modus::ImportOptions options;
+      options.unit_m = m.unit_m;
+      options.first_frame = c.first_frame;
+      options.last_frame = c.last_frame;
+      session.add_clip(file.string(), c.label, read_file(file.string()), options);
+    }
+  }
+  if (!quiet)
+    for (const std::string& w : session.database().warnings) std::cerr << "warning: " << w << "\n";
+}
+
+modus::GraphParams graph_params(const Arguments& args) {
+  modus::GraphParams p;
+  p.transition_threshold_m = args.number("threshold", p.transition_threshold_m, 0.001, 1.0);
+  return p;
+}
+
+int command_graph(const Arguments& args) {
+  modus::PlanningSession session;
+  load_database(session, args, false);
+  session.build_graph(graph_params(args));
+  const nlohmann::json j = modus::graph_summary_json(session);
+  if (args.has("json")) {
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << "clips " << j["clips"] << ", frames " << j["frames"] << " at " << j["fps"] << " fps\n"
+              << "graph: " << j["nodes"] << " nodes, " << j["edges"] << " edges (" << j["transition_edges"]
+              << " transitions, mean error " << j["transition_error_mean_m"] << " m)\n"
+              << "built in " << j["build_ms"] << " ms\n";
+  }
+  return 0;
+}
+
+int command_plan(const Arguments& args) {
+  if (args.positional().size() != 1) throw UsageError("plan needs one scene file");
+  const std::string scene_path = args.positional()[0];
+  const modus::Scene scene = modus::parse_scene_json(read_file(scene_path), scene_path);
+  modus::PlanningSession session;
+  load_database(session, args, args.has("json"));
+  session.build_graph(graph_params(args));
+  session.set_scene(scene);
+
+  modus::PlanRequest request;
+  request.seed = static_cast<uint64_t>(args.number("seed", 1, 0, 9e15));
+  request.time_limit_s = args.number("time-limit", 10.0, 0.001, 3600.0);
+  request.goal_x = scene.goal_x;
+  request.goal_z = scene.goal_z;
+  request.goal_radius = scene.goal_radius;
+  if (args.has("goal")) {
+    const std::string g = args.value("goal", "");
+    const size_t comma = g.find(',');
+    try {
+      if (comma == std::string::npos) throw std::invalid_argument(g);
+      request.goal_x = std::stod(g.substr(0, comma));
+      request.goal_z = std::stod(g.substr(comma + 1));
+    } catch (const std::exception&) {
+      throw UsageError("--goal takes X,Z in metres, not '" + g + "'");
+    }
+  }
+  const modus::PlanOutcome& outcome = session.plan(request);
+  const nlohmann::json j = modus::plan_summary_json(session);
+
+  if (outcome.result.success && args.has("bvh-out")) {
+    const modus::BvhFile file = modus::export_bvh(session.database().skeleton, outcome.synthesized.motion);
+    write_file(args.value("bvh-out", ""), modus::write_bvh(file));
+  }
+  if (args.has("json")) {
+    std::cout << j.dump() << "\n";
+  } else if (outcome.result.success) {
+    std::cout << "solved: " << j["frames"] << " frames (" << j["duration_s"] << " s) in " << j["plan_ms"] << " ms, "
+              << j["expansions"] << " expansions; goal error " << j["goal_error_m"] << " m, collisions "
+              << j["collisions"] << "\n";
+  }
+  if (!outcome.result.success) {
+    std::cerr << "no solution: " << outcome.result.reason << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+int command_mannequin(const Arguments& args) {
+  if (!args.has("out")) throw UsageError("mannequin needs --out FILE.glb");
+  modus::PlanningSession session;
+  load_database(session, args, false);
+  const auto glb =
+      modus::make_mannequin_glb(session.database().skeleton, modus::make_body_model(session.database().skeleton));
+  write_file(args.value("out", ""), std::string(glb.begin(), glb.end()));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string command = argc > 1 ? argv[1] : "help";
+  try {
+    const std::vector<std::string> common = {"bvh", "manifest", "threshold"};
+    auto with = [&](std::vector<std::string> extra) {
+      extra.insert(extra.end(), common.begin(), common.end());
+      return extra;
+    };
+    if (command == "graph") return command_graph(Arguments(argc, argv, 2, with({}), {"json"}));
+    if (command == "plan")
+      return command_plan(Arguments(argc, argv, 2, with({"seed", "time-limit", "bvh-out", "goal"}), {"json"}));
+    if (command == "mannequin") return command_mannequin(Arguments(argc, argv, 2, with({"out"}), {}));
+    if (command == "help" || command == "--help" || command == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+    throw UsageError("unknown command '" + command + "'");
+  } catch (const UsageError& e) {
+    std::cerr << "modus: " << e.what() << "\n" << kUsage;
+    return 2;
+  } catch (const InputError& e) {
+    std::cerr << "modus: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "modus: internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

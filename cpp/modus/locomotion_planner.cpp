@@ -1,0 +1,165 @@
+#include "modus/locomotion_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <queue>
+#include <unordered_set>
+
+#include "modus/random.hpp"
+
+namespace modus {
+namespace {
+
+struct SearchNode {
+  int graph_node;
+  GroundPose pose;
+  double g;
+  int parent;
+  int edge;
+};
+
+struct Open {
+  double f;
+  int id;
+  bool operator>(const Open& o) const { return f != o.f ? f > o.f : id > o.id; }
+};
+
+uint64_t state_key(int node, const GroundPose& p, double cell, double heading_bin) {
+  const auto ix = static_cast<int64_t>(std::floor(p.x / cell)) & 0xFFFFF;
+  const auto iz = static_cast<int64_t>(std::floor(p.z / cell)) & 0xFFFFF;
+  const auto ih = static_cast<int64_t>(std::floor((p.heading + kPi) / heading_bin)) & 0x3FF;
+  return (static_cast<uint64_t>(node) << 50) ^ (static_cast<uint64_t>(ix) << 30) ^ (static_cast<uint64_t>(iz) << 10) ^
+         static_cast<uint64_t>(ih);
+}
+
+double distance(double x0, double z0, double x1, double z1) { return std::hypot(x1 - x0, z1 - z0); }
+
+}  // namespace
+
+int start_node_for_seed(const MotionGraph& graph, uint64_t seed) {
+  Random rng(seed);
+  return rng.below(static_cast<int>(graph.nodes.size()));
+}
+
+bool track_collides(const SegmentTrack& t, const GroundPose& origin, const Scene& scene, double margin) {
+  const size_t per_frame = t.radii.size();
+  for (size_t s = 0; s < t.sample_frames.size(); ++s) {
+    const Vec3 c = origin.apply(t.sample_centers[s]);
+    for (const Box& box : scene.boxes) {
+      // Only boxes whose footprint comes within the sample's bounding circle need the point tests.
+      const double reach = t.sample_radii[s] + margin;
+      if (distance(c.x(), c.z(), box.center_x, box.center_z) > reach + box.bounding_radius()) continue;
+      if (box.footprint_distance(c.x(), c.z()) > reach) continue;
+      for (size_t i = 0; i < per_frame; ++i) {
+        const double r = t.radii[i] + margin;
+        if (box.squared_distance(origin.apply(t.points[s * per_frame + i])) < r * r) return true;
+      }
+    }
+  }
+  return false;
+}
+
+PlanResult plan_locomotion(const MotionGraph& graph, const Scene& scene, const PlanRequest& req) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  auto elapsed_ms = [&] { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
+  PlanResult result;
+  result.start_node = start_node_for_seed(graph, req.seed);
+  result.best_distance_m = distance(req.start.x, req.start.z, req.goal_x, req.goal_z);
+
+  const Vec3 goal_point(req.goal_x, 0.9, req.goal_z);
+  for (const Box& b : scene.boxes) {
+    if (b.squared_distance(goal_point) < 0.15 * 0.15) {
+      result.reason =
+          "the goal (" + std::to_string(req.goal_x) + ", " + std::to_string(req.goal_z) + ") is inside " + b.name;
+      return result;
+    }
+    if (b.squared_distance({req.start.x, 0.9, req.start.z}) < 0.1 * 0.1) {
+      result.reason = "the start position is inside " + b.name;
+      return result;
+    }
+  }
+  if (!scene.inside_bounds(req.goal_x, req.goal_z, 0.0)) {
+    result.reason = "the goal is outside the floor bounds";
+    return result;
+  }
+
+  std::vector<SearchNode> tree;
+  std::priority_queue<Open, std::vector<Open>, std::greater<Open>> open;
+  std::unordered_set<uint64_t> closed;
+  const double heading_bin = deg_to_rad(req.closed_heading_deg);
+  auto heuristic = [&](const GroundPose& p) {
+    return std::max(0.0, distance(p.x, p.z, req.goal_x, req.goal_z) - req.goal_radius);
+  };
+  tree.push_back({result.start_node, req.start, 0.0, -1, -1});
+  open.push({req.heuristic_weight * heuristic(req.start), 0});
+  bool any_free_edge = false;
+
+  while (!open.empty()) {
+    if ((result.expansions & 31) == 0 && elapsed_ms() > req.time_limit_s * 1000.0) {
+      result.reason = "time limit of " + std::to_string(req.time_limit_s) + " s reached";
+      break;
+    }
+    if (result.expansions >= req.max_expansions) {
+      result.reason = "expansion limit of " + std::to_string(req.max_expansions) + " reached";
+      break;
+    }
+    const int id = open.top().id;
+    open.pop();
+    result.expansions++;
+    const SearchNode node = tree[id];
+    for (int e : graph.out_edges[node.graph_node]) {
+      const GraphEdge& edge = graph.edges[e];
+      const SegmentTrack& track = graph.segments[edge.segment].track;
+      if (track_collides(track, node.pose, scene, req.collision_margin_m)) continue;
+      bool inside = true;
+      for (int k : track.sample_frames) {
+        const GroundPose p = node.pose.compose(track.root[k]);
+        inside = inside && scene.inside_bounds(p.x, p.z, req.bounds_margin_m);
+      }
+      if (!inside) continue;
+      any_free_edge = true;
+      // The goal test runs on every frame: the motion may end inside a segment.
+      int best_k = -1;
+      double best_d = 1e300;
+      for (int k = 1; k < static_cast<int>(track.root.size()); ++k) {
+        const GroundPose p = node.pose.compose(track.root[k]);
+        const double d = distance(p.x, p.z, req.goal_x, req.goal_z);
+        if (d < best_d) best_d = d, best_k = k;
+      }
+      result.best_distance_m = std::min(result.best_distance_m, best_d);
+      if (best_d <= req.goal_radius) {
+        // Keep walking while the goal gets closer, then stop.
+        tree.push_back({edge.to, node.pose, node.g, id, e});
+        result.success = true;
+        result.reason.clear();
+        for (int n = static_cast<int>(tree.size()) - 1; tree[n].parent >= 0; n = tree[n].parent)
+          result.steps.push_back(
+              {tree[n].edge, tree[tree[n].parent].pose,
+               n == static_cast<int>(tree.size()) - 1
+                   ? best_k
+                   : static_cast<int>(graph.segments[graph.edges[tree[n].edge].segment].track.root.size()) - 1});
+        std::reverse(result.steps.begin(), result.steps.end());
+        result.tree_nodes = static_cast<long>(tree.size());
+        result.plan_ms = elapsed_ms();
+        return result;
+      }
+      const GroundPose end = node.pose.compose(track.root.back());
+      if (!closed.insert(state_key(edge.to, end, req.closed_cell_m, heading_bin)).second) continue;
+      const double g = node.g + track.length;
+      tree.push_back({edge.to, end, g, id, e});
+      open.push({g + req.heuristic_weight * heuristic(end), static_cast<int>(tree.size()) - 1});
+    }
+  }
+  if (result.reason.empty())
+    result.reason = any_free_edge ? "the goal is unreachable: the search exhausted every collision-free motion "
+                                    "(closest approach " +
+                                        std::to_string(result.best_distance_m) + " m)"
+                                  : "no collision-free motion leaves the start pose";
+  result.tree_nodes = static_cast<long>(tree.size());
+  result.plan_ms = elapsed_ms();
+  return result;
+}
+
+}  // namespace modus

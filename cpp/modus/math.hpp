@@ -1,0 +1,59 @@
+// Small geometric vocabulary shared by the whole core: Eigen types, Euler angles in any
+// BVH channel order, and ground poses (position on the floor plus heading about +Y).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace modus {
+
+using Vec3 = Eigen::Vector3d;
+using Quat = Eigen::Quaterniond;
+
+constexpr double kPi = 3.14159265358979323846;
+inline double deg_to_rad(double d) { return d * kPi / 180.0; }
+inline double rad_to_deg(double r) { return r * 180.0 / kPi; }
+
+// Wraps an angle to (-pi, pi].
+inline double wrap_angle(double a) {
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a <= 0.0) a += 2.0 * kPi;
+  return a - kPi;
+}
+
+inline Quat yaw_quat(double heading) { return Quat(Eigen::AngleAxisd(heading, Vec3::UnitY())); }
+
+// Heading of an orientation: the angle about +Y of its forward (+Z) axis projected on the floor.
+// Characters face +Z in their rest pose; heading 0 faces +Z, positive turns toward +X.
+inline double heading_of(const Quat& q) {
+  const Vec3 f = q * Vec3::UnitZ();
+  return std::atan2(f.x(), f.z());
+}
+
+// A pose on the floor: where the ground-projected root is and which way it faces.
+struct GroundPose {
+  double x = 0.0, z = 0.0, heading = 0.0;
+
+  // This pose followed by a pose expressed in this pose's frame.
+  GroundPose compose(const GroundPose& local) const {
+    const double c = std::cos(heading), s = std::sin(heading);
+    return {x + c * local.x + s * local.z, z - s * local.x + c * local.z, wrap_angle(heading + local.heading)};
+  }
+  // The pose `world` expressed in this pose's frame (inverse of compose).
+  GroundPose relative(const GroundPose& world) const {
+    const double c = std::cos(heading), s = std::sin(heading);
+    const double dx = world.x - x, dz = world.z - z;
+    return {c * dx - s * dz, s * dx + c * dz, wrap_angle(world.heading - heading)};
+  }
+  // Applies the pose to a point (3D; y unchanged).
+  Vec3 apply(const Vec3& p) const {
+    const double c = std::cos(heading), s = std::sin(heading);
+    return {x + c * p.x() + s * p.z(), p.y(), z - s * p.x() + c * p.z()};
+  }
+};
+
+inline GroundPose ground_pose_of(const Vec3& root_position, const Quat& root_rotation) {
+  return {root_position.x(), root_position.z(), heading_of(root_rotation)};
+}
+
+}  // namespace modus

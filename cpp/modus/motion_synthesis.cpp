@@ -1,0 +1,81 @@
+#include "modus/motion_synthesis.hpp"
+
+#include <algorithm>
+
+namespace modus {
+namespace {
+
+// Places frame f of clip motion m so that the clip's ground pose at `anchor` lands on `world`.
+struct Placement {
+  GroundPose delta;  // world pose of the clip's origin
+  Placement(const Motion& m, int anchor, const GroundPose& world) {
+    // delta composed with the anchor's pose gives `world`: delta = world * anchor^-1.
+    const GroundPose a = m.ground(anchor);
+    delta = world.compose(a.relative(GroundPose{}));
+  }
+  Vec3 position(const Vec3& p) const { return delta.apply(p); }
+  Quat rotation(const Quat& q) const { return yaw_quat(delta.heading) * q; }
+};
+
+// Root rotation with its heading taken out, so that pose offsets do not turn the path.
+Quat without_heading(const Quat& q) { return yaw_quat(-heading_of(q)) * q; }
+
+// Smooth fade from 1 (u = 0) to 0 (u = 1) with zero slope at both ends.
+double fade(double u) { return u >= 1.0 ? 0.0 : 1.0 - u * u * (3.0 - 2.0 * u); }
+
+}  // namespace
+
+SynthesizedMotion synthesize_plan(const Database& db, const MotionGraph& graph, const PlanResult& plan,
+                                  const GroundPose& start) {
+  SynthesizedMotion out;
+  out.motion.fps = db.fps;
+  out.motion.joint_count = db.skeleton.size();
+  const int J = db.skeleton.size();
+  std::vector<Quat> pose(J);
+
+  // Frame 0: the start node's own frame, placed at the start pose.
+  const GraphNode& start_node = graph.nodes[plan.start_node];
+  {
+    const Motion& m = db.clips[start_node.clip].motion;
+    const Placement place(m, start_node.frame, start);
+    std::copy(m.pose(start_node.frame), m.pose(start_node.frame) + J, pose.begin());
+    pose[0] = place.rotation(pose[0]);
+    out.motion.push_frame(place.position(m.root_positions[start_node.frame]), pose.data());
+    out.step_of_frame.push_back(-1);
+  }
+  for (size_t s = 0; s < plan.steps.size(); ++s) {
+    const PlanStep& step = plan.steps[s];
+    const GraphEdge& edge = graph.edges[step.edge];
+    const Segment& seg = graph.segments[edge.segment];
+    const GraphNode& from = graph.nodes[edge.from];
+    const Motion& a = db.clips[from.clip].motion;
+    const Motion& b = db.clips[seg.clip].motion;
+    const Placement place(b, seg.first_frame, step.origin);
+
+    // Offsets that make the new segment start exactly where the previous one ended.
+    const double dy = a.root_positions[from.frame].y() - b.root_positions[seg.first_frame].y();
+    std::vector<Quat> offset(J);
+    offset[0] = without_heading(a.pose(from.frame)[0]) * without_heading(b.pose(seg.first_frame)[0]).inverse();
+    for (int j = 1; j < J; ++j) offset[j] = a.pose(from.frame)[j] * b.pose(seg.first_frame)[j].inverse();
+    const int length = seg.last_frame - seg.first_frame;
+    const int blend = std::max(1, std::min(graph.params.blend_frames, length));
+
+    for (int k = 1; k <= step.frames; ++k) {
+      const int f = seg.first_frame + k;
+      const double w = edge.is_transition() ? fade(static_cast<double>(k) / blend) : 0.0;
+      const Quat* src = b.pose(f);
+      for (int j = 1; j < J; ++j) pose[j] = w > 0.0 ? Quat::Identity().slerp(w, offset[j]) * src[j] : src[j];
+      const double h = heading_of(src[0]);
+      const Quat root_local =
+          w > 0.0 ? Quat::Identity().slerp(w, offset[0]) * without_heading(src[0]) : without_heading(src[0]);
+      pose[0] = place.rotation(yaw_quat(h) * root_local);
+      Vec3 p = place.position(b.root_positions[f]);
+      p.y() += w * dy;
+      out.motion.push_frame(p, pose.data());
+      out.step_of_frame.push_back(static_cast<int>(s));
+    }
+  }
+  return out;
+}
+
+}  // namespace modus

@@ -1,0 +1,55 @@
+#include "modus/planning_session.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace modus {
+
+void PlanningSession::add_clip(const std::string& name, const std::string& label, const std::string& bvh_text,
+                               const ImportOptions& options) {
+  add_bvh_clip(db_, name, label, bvh_text, options);
+  has_graph_ = false;
+}
+
+void PlanningSession::clear_clips() {
+  db_ = Database{};
+  has_graph_ = false;
+}
+
+double PlanningSession::build_graph(const GraphParams& params) {
+  const auto t0 = std::chrono::steady_clock::now();
+  has_graph_ = false;
+  body_ = make_body_model(db_.skeleton);
+  graph_ = build_motion_graph(db_, body_, params);
+  has_graph_ = true;
+  build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return build_ms_;
+}
+
+const PlanOutcome& PlanningSession::plan(PlanRequest request) {
+  if (!has_graph_) throw std::logic_error("no motion graph: load clips and build the graph first");
+  if (!has_scene_) throw std::logic_error("no scene set");
+  request.start = scene_.start;
+  outcome_ = PlanOutcome{};
+  outcome_.result = plan_locomotion(graph_, scene_, request);
+  if (!outcome_.result.success) return outcome_;
+  outcome_.synthesized = synthesize_plan(db_, graph_, outcome_.result, scene_.start);
+  const Motion& m = outcome_.synthesized.motion;
+  for (int f = 0; f < m.frames(); ++f) outcome_.path.push_back(m.ground(f));
+  outcome_.partial_motions = static_cast<int>(outcome_.result.steps.size());
+  outcome_.modes = {"locomotion"};
+  outcome_.collisions = check_collisions(db_.skeleton, body_, scene_, m);
+  outcome_.quality = measure_quality(db_.skeleton, graph_.feet, m);
+  const GroundPose& end = outcome_.path.back();
+  outcome_.goal_error_m = std::hypot(end.x - request.goal_x, end.z - request.goal_z);
+  outcome_.duration_s = (m.frames() - 1) / m.fps;
+  return outcome_;
+}
+
+double PlanningSession::source_foot_slide_mps() const {
+  double sum = 0.0;
+  for (const Clip& c : db_.clips) sum += measure_quality(db_.skeleton, graph_.feet, c.motion).foot_slide_mps;
+  return db_.clips.empty() ? 0.0 : sum / static_cast<double>(db_.clips.size());
+}
+
+}  // namespace modus

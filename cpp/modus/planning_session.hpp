@@ -1,0 +1,67 @@
+// The whole pipeline behind one object, for the front ends (CLI, WebAssembly): a database
+// of clips, its motion graph, a scene, and the last plan with its synthesised motion.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "modus/body_model.hpp"
+#include "modus/database.hpp"
+#include "modus/locomotion_planner.hpp"
+#include "modus/motion_graph.hpp"
+#include "modus/motion_quality.hpp"
+#include "modus/motion_synthesis.hpp"
+#include "modus/scene.hpp"
+
+namespace modus {
+
+struct PlanOutcome {
+  PlanResult result;
+  SynthesizedMotion synthesized;
+  std::vector<GroundPose> path;    // ground-projected root per frame
+  std::vector<std::string> modes;  // mode of each run of partial motions
+  int partial_motions = 0;
+  CollisionReport collisions;
+  QualityReport quality;
+  double goal_error_m = 0.0;
+  double duration_s = 0.0;
+};
+
+class PlanningSession {
+ public:
+  void add_clip(const std::string& name, const std::string& label, const std::string& bvh_text,
+                const ImportOptions& options = {});
+  void clear_clips();
+  // Builds the graph of the clips added so far; returns the build time in milliseconds.
+  double build_graph(const GraphParams& params = {});
+  void set_scene(const Scene& scene) {
+    scene_ = scene;
+    has_scene_ = true;
+  }
+
+  // Plans from the scene's start to the request's goal; the request's start is replaced by
+  // the scene's. Requires a graph and a scene (throws std::logic_error otherwise).
+  const PlanOutcome& plan(PlanRequest request);
+
+  const Database& database() const { return db_; }
+  const MotionGraph& graph() const { return graph_; }
+  const BodyModel& body() const { return body_; }
+  const Scene& scene() const { return scene_; }
+  bool has_graph() const { return has_graph_; }
+  bool has_scene() const { return has_scene_; }
+  const PlanOutcome& last_plan() const { return outcome_; }
+  double graph_build_ms() const { return build_ms_; }
+  // Mean foot sliding of the source clips, the yardstick for planned motions.
+  double source_foot_slide_mps() const;
+
+ private:
+  Database db_;
+  MotionGraph graph_;
+  BodyModel body_;
+  Scene scene_;
+  PlanOutcome outcome_;
+  bool has_graph_ = false, has_scene_ = false;
+  double build_ms_ = 0.0;
+};
+
+}  // namespace modus

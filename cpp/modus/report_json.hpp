@@ -1,0 +1,16 @@
+// JSON summaries of a session's graph and plan: the CLI prints them and the WebAssembly
+// module returns them, so both front ends say exactly the same thing.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "modus/planning_session.hpp"
+
+namespace modus {
+
+nlohmann::json graph_summary_json(const PlanningSession& session);
+nlohmann::json plan_summary_json(const PlanningSession& session);
+// Rounds for output: summaries compare across platforms at this precision.
+double round_to(double value, int decimals);
+
+}  // namespace modus
