@@ -1,0 +1,85 @@
+// The WebAssembly build plans exactly as the native one: for the same database, scene and
+// seed, the plan summaries agree (timings aside).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import { createRequire } from 'node:module';
+import { fileURLToPath } from 'node:url';
+import path from 'node:path';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const require = createRequire(import.meta.url);
+const createModus = require(path.join(root, 'build/wasm/modus_node.cjs'));
+const native = path.join(root, 'build/native/modus');
+
+async function loadPlanner() {
+  const Module = await createModus({ wasmBinary: readFileSync(path.join(root, 'build/wasm/modus_node.wasm')) });
+  const planner = new Module.Planner();
+  const manifest = JSON.parse(readFileSync(path.join(root, 'assets/mocap/cmu69.json'), 'utf8'));
+  for (const clip of manifest.clips) {
+    const text = readFileSync(path.join(root, manifest.data_dir, clip.file), 'utf8');
+    const error = planner.addClip(clip.file, text, clip.label, clip.first_frame, clip.last_frame);
+    assert.equal(error, '', `addClip ${clip.file}`);
+  }
+  const graph = JSON.parse(planner.buildGraph());
+  assert.equal(graph.error, undefined, graph.error);
+  return { Module, planner, graph };
+}
+
+const comparable = (summary) => {
+  const { plan_ms, ...rest } = summary;
+  return rest;
+};
+
+test('graph summary matches native', async () => {
+  const { graph } = await loadPlanner();
+  const nativeGraph = JSON.parse(execFileSync(native, ['graph', '--json'], { encoding: 'utf8' }));
+  for (const key of ['clips', 'frames', 'fps', 'nodes', 'edges', 'transition_edges', 'transition_error_mean_m', 'transition_error_max_m'])
+    assert.deepEqual(graph[key], nativeGraph[key], key);
+});
+
+test('plans match native for both shipped scenes and several seeds', async () => {
+  const { planner } = await loadPlanner();
+  for (const scene of ['corridor', 'obstacles']) {
+    const file = path.join(root, 'assets/scenes', `${scene}.json`);
+    const sceneJson = readFileSync(file, 'utf8');
+    assert.equal(planner.setScene(sceneJson), '');
+    const goal = JSON.parse(sceneJson).goal.position;
+    for (const seed of [1, 2, 7]) {
+      const wasm = JSON.parse(planner.plan(goal[0], goal[1], seed, 30));
+      const nat = JSON.parse(execFileSync(native, ['plan', file, '--json', '--seed', String(seed), '--time-limit', '30'], { encoding: 'utf8' }));
+      assert.equal(wasm.success, true, `${scene} seed ${seed}: ${wasm.reason}`);
+      assert.deepEqual(comparable(wasm), comparable(nat), `${scene} seed ${seed}`);
+      // The motion handed to the page has the announced shape.
+      assert.equal(planner.motionView().length, planner.motionFrames() * planner.motionStride());
+      assert.equal(planner.pathView().length, planner.motionFrames() * 2);
+    }
+  }
+});
+
+test('bad input is reported, not thrown, and the module keeps working', async () => {
+  const { planner } = await loadPlanner();
+  assert.match(planner.setScene('{"start": {"position": [0, 0]}'), /invalid JSON/);
+  assert.match(planner.setScene('{"start": {"position": [0, "a"]}, "goal": {"position": [1, 1]}}'), /start\.position\[1\]/);
+  assert.match(planner.addClip('broken.bvh', 'HIERARCHY\nROOT Hips\n{\n', 'x', -1, -1), /broken\.bvh:\d+/);
+  assert.equal(planner.setScene(readFileSync(path.join(root, 'assets/scenes/obstacles.json'), 'utf8')), '');
+  const inside = JSON.parse(planner.plan(2.6, 2.4, 1, 5));
+  assert.equal(inside.success, false);
+  assert.match(inside.reason, /inside boxes\[0\]/);
+  const ok = JSON.parse(planner.plan(9, 9, 1, 10));
+  assert.equal(ok.success, true);
+});
+
+test('the mannequin is a GLB with one node per joint', async () => {
+  const { planner } = await loadPlanner();
+  const bytes = new Uint8Array(planner.mannequinGlb());
+  const view = new DataView(bytes.buffer);
+  assert.equal(view.getUint32(0, true), 0x46546c67);
+  assert.equal(view.getUint32(8, true), bytes.length);
+  const jsonLength = view.getUint32(12, true);
+  const gltf = JSON.parse(new TextDecoder().decode(bytes.subarray(20, 20 + jsonLength)));
+  const joints = JSON.parse(planner.skeletonJson()).joints;
+  assert.equal(gltf.skins[0].joints.length, joints.length);
+  assert.deepEqual(gltf.nodes.slice(0, joints.length).map((n) => n.name), joints.map((j) => j.name));
+});

@@ -1,0 +1,119 @@
+// embind bindings: a thin shell over PlanningSession. Every call returns strings (JSON or an
+// error message) instead of throwing, because an exception escaping into JS is only a number
+// with Emscripten 3.1.6. Types for JS callers are in modus.d.ts.
+#include <emscripten/bind.h>
+#include <emscripten/val.h>
+
+#include <nlohmann/json.hpp>
+
+#include "modus/input_error.hpp"
+#include "modus/mannequin_glb.hpp"
+#include "modus/planning_session.hpp"
+#include "modus/report_json.hpp"
+#include "modus/scene_json.hpp"
+
+namespace {
+
+using emscripten::val;
+
+std::string error_json(const std::string& message) { return nlohmann::json{{"error", message}}.dump(); }
+
+class Planner {
+ public:
+  std::string addClip(const std::string& name, const std::string& bvh, const std::string& label, int first, int last) {
+    try {
+      modus::ImportOptions options;
+      options.unit_m = 0.0;
+      options.first_frame = first;
+      options.last_frame = last;
+      session_.add_clip(name, label, bvh, options);
+      return "";
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+  }
+  void clearClips() { session_.clear_clips(); }
+  std::string buildGraph() {
+    try {
+      session_.build_graph();
+      body_glb_.clear();
+      return modus::graph_summary_json(session_).dump();
+    } catch (const std::exception& e) {
+      return error_json(e.what());
+    }
+  }
+  std::string setScene(const std::string& json) {
+    try {
+      session_.set_scene(modus::parse_scene_json(json, "scene"));
+      return "";
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+  }
+  std::string plan(double goal_x, double goal_z, double seed, double time_limit_s) {
+    try {
+      modus::PlanRequest request;
+      request.goal_x = goal_x;
+      request.goal_z = goal_z;
+      request.goal_radius = session_.scene().goal_radius;
+      request.seed = static_cast<uint64_t>(seed);
+      request.time_limit_s = time_limit_s;
+      const modus::PlanOutcome& o = session_.plan(request);
+      motion_.clear();
+      path_.clear();
+      const modus::Motion& m = o.synthesized.motion;
+      for (int f = 0; f < m.frames(); ++f) {
+        const modus::Vec3& p = m.root_positions[f];
+        motion_.insert(motion_.end(), {float(p.x()), float(p.y()), float(p.z())});
+        for (int j = 0; j < m.joint_count; ++j) {
+          const modus::Quat& q = m.pose(f)[j];
+          motion_.insert(motion_.end(), {float(q.x()), float(q.y()), float(q.z()), float(q.w())});
+        }
+        path_.insert(path_.end(), {float(p.x()), float(p.z())});
+      }
+      return modus::plan_summary_json(session_).dump();
+    } catch (const std::exception& e) {
+      return error_json(e.what());
+    }
+  }
+  std::string skeletonJson() const {
+    nlohmann::json joints = nlohmann::json::array();
+    for (const modus::Joint& j : session_.database().skeleton.joints)
+      joints.push_back({{"name", j.name}, {"parent", j.parent}, {"offset", {j.offset.x(), j.offset.y(), j.offset.z()}}});
+    return nlohmann::json{{"joints", joints}}.dump();
+  }
+  double motionFps() const { return session_.database().fps; }
+  int motionFrames() const { return session_.last_plan().synthesized.motion.frames(); }
+  int motionStride() const { return 3 + 4 * session_.database().skeleton.size(); }
+  val motionView() const { return val(emscripten::typed_memory_view(motion_.size(), motion_.data())); }
+  val pathView() const { return val(emscripten::typed_memory_view(path_.size(), path_.data())); }
+  val mannequinGlb() {
+    if (body_glb_.empty() && session_.has_graph())
+      body_glb_ = modus::make_mannequin_glb(session_.database().skeleton, session_.body());
+    return val(emscripten::typed_memory_view(body_glb_.size(), body_glb_.data()));
+  }
+
+ private:
+  modus::PlanningSession session_;
+  std::vector<float> motion_, path_;
+  std::vector<uint8_t> body_glb_;
+};
+
+}  // namespace
+
+EMSCRIPTEN_BINDINGS(modus) {
+  emscripten::class_<Planner>("Planner")
+      .constructor<>()
+      .function("addClip", &Planner::addClip)
+      .function("clearClips", &Planner::clearClips)
+      .function("buildGraph", &Planner::buildGraph)
+      .function("setScene", &Planner::setScene)
+      .function("plan", &Planner::plan)
+      .function("skeletonJson", &Planner::skeletonJson)
+      .function("motionFps", &Planner::motionFps)
+      .function("motionFrames", &Planner::motionFrames)
+      .function("motionStride", &Planner::motionStride)
+      .function("motionView", &Planner::motionView)
+      .function("pathView", &Planner::pathView)
+      .function("mannequinGlb", &Planner::mannequinGlb);
+}
