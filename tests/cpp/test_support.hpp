@@ -1,0 +1,47 @@
+// Shared by the tests: reading files of the repository and the default database.
+#pragma once
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "modus/manifest_json.hpp"
+#include "modus/planning_session.hpp"
+#include "modus/scene_json.hpp"
+
+namespace modus::test {
+
+inline std::string repo_path(const std::string& relative) { return std::string(MODUS_SOURCE_DIR) + "/" + relative; }
+
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A session holding the default database (assets/mocap/cmu69.json), graph built once.
+inline PlanningSession& default_session() {
+  static PlanningSession session = [] {
+    PlanningSession s;
+    const Manifest m = parse_manifest_json(read_text(repo_path("assets/mocap/cmu69.json")), "cmu69.json");
+    for (const ManifestClip& c : m.clips) {
+      ImportOptions o;
+      o.unit_m = m.unit_m;
+      o.first_frame = c.first_frame;
+      o.last_frame = c.last_frame;
+      s.add_clip(c.file, c.label, read_text(repo_path(m.data_dir + "/" + c.file)), o);
+    }
+    s.build_graph();
+    return s;
+  }();
+  return session;
+}
+
+inline Scene load_scene(const std::string& name) {
+  const std::string path = repo_path("assets/scenes/" + name + ".json");
+  return parse_scene_json(read_text(path), path);
+}
+
+}  // namespace modus::test
