@@ -1,0 +1,136 @@
+// The CLI contract that tests, benchmarks and scripts rely on: JSON fields, exit codes
+// (0 solved, 1 no solution, 2 bad input) and error messages naming file and line or field.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const modus = path.join(root, 'build/native/modus');
+const scene = (name) => path.join(root, 'assets/scenes', `${name}.json`);
+const tmp = mkdtempSync(path.join(tmpdir(), 'modus-cli-'));
+
+function run(...args) {
+  const r = spawnSync(modus, args, { encoding: 'utf8', timeout: 120_000 });
+  return { code: r.status, out: r.stdout, err: r.stderr, json: () => JSON.parse(r.stdout) };
+}
+
+function writeTemp(name, text) {
+  const file = path.join(tmp, name);
+  writeFileSync(file, text);
+  return file;
+}
+
+test('graph --json reports the default database at 60 fps', () => {
+  const r = run('graph', '--json');
+  assert.equal(r.code, 0, r.err);
+  const g = r.json();
+  for (const key of ['clips', 'frames', 'fps', 'nodes', 'edges', 'build_ms']) assert.ok(key in g, key);
+  assert.equal(g.clips, 6);
+  assert.equal(g.fps, 60);
+  assert.ok(g.frames > 1400 && g.frames < 1700, `frames ${g.frames}`);
+  assert.ok(g.nodes >= 10 && g.edges > g.nodes);
+});
+
+test('plan solves both shipped scenes and writes a 60 fps BVH in metres', () => {
+  for (const name of ['corridor', 'obstacles']) {
+    const bvh = path.join(tmp, `${name}.bvh`);
+    const r = run('plan', scene(name), '--json', '--seed', '4', '--bvh-out', bvh);
+    assert.equal(r.code, 0, r.err);
+    const p = r.json();
+    for (const key of ['success', 'modes', 'frames', 'duration_s', 'plan_ms', 'expansions', 'goal_error_m', 'collisions'])
+      assert.ok(key in p, key);
+    assert.equal(p.success, true);
+    assert.deepEqual(p.modes, ['locomotion']);
+    assert.equal(p.collisions, 0);
+    assert.ok(p.goal_error_m <= 0.25);
+    const text = readFileSync(bvh, 'utf8');
+    assert.match(text, /Frame Time: 0\.0166666/);
+    assert.match(text, new RegExp(`Frames: ${p.frames}\\n`));
+    // Written in metres: the hips stand about a metre high.
+    const first = text.split('\n')[text.split('\n').findIndex((l) => l.startsWith('Frame Time')) + 1].split(' ').map(Number);
+    assert.ok(first[1] > 0.8 && first[1] < 1.2, `hip height ${first[1]}`);
+    // And the written file plans again as a database of its own.
+    const again = run('graph', '--json', '--bvh', bvh);
+    assert.equal(again.code, 0, again.err);
+  }
+});
+
+test('the same seed gives the same plan', () => {
+  const a = run('plan', scene('obstacles'), '--json', '--seed', '9').json();
+  const b = run('plan', scene('obstacles'), '--json', '--seed', '9').json();
+  delete a.plan_ms;
+  delete b.plan_ms;
+  assert.deepEqual(a, b);
+});
+
+test('a malformed BVH exits 2 naming the file and line', () => {
+  const good = readFileSync(path.join(root, 'tests/fixtures/tiny.bvh'), 'utf8');
+  const cases = {
+    'truncated.bvh': [good.slice(0, good.lastIndexOf('3 18 6')), /truncated\.bvh:\d+: truncated/],
+    'channels.bvh': [good.replace('2 17.5 4 ', '2 17.5 '), /channels\.bvh:35: frame 2 has 14 values/],
+    'nan.bvh': [good.replace('2 17.5 4 ', '2 nan 4 '), /nan\.bvh:35: .*not a finite number/],
+    'word.bvh': [good.replace('2 17.5 4 ', '2 x 4 '), /word\.bvh:35: 'x' is not a number/],
+    'keyword.bvh': [good.replace('JOINT LeftLeg', 'BONE LeftLeg'), /keyword\.bvh:20: unknown keyword 'BONE'/],
+  };
+  for (const [name, [text, pattern]] of Object.entries(cases)) {
+    const r = run('graph', '--json', '--bvh', writeTemp(name, text));
+    assert.equal(r.code, 2, name);
+    assert.match(r.err, pattern);
+  }
+  const missing = run('graph', '--bvh', path.join(tmp, 'nope.bvh'));
+  assert.equal(missing.code, 2);
+  assert.match(missing.err, /nope\.bvh: cannot read/);
+});
+
+test('a broken scene exits 2 naming the field', () => {
+  const cases = [
+    ['{"start": {"position": [0, 0]}', /broken\.json:1: invalid JSON/],
+    ['{"start": {"position": [0, 0]}, "goal": {"position": [1, "a"]}}', /field 'goal\.position\[1\]' must be a number/],
+    ['{"boxes": [{"center": [1, 1]}], "start": {"position": [0, 0]}, "goal": {"position": [1, 2]}}', /'boxes\[0\]\.size' is missing/],
+  ];
+  for (const [text, pattern] of cases) {
+    const r = run('plan', writeTemp('broken.json', text), '--json');
+    assert.equal(r.code, 2, text);
+    assert.match(r.err, pattern);
+  }
+});
+
+test('bad options exit 2 with usage', () => {
+  for (const args of [['plan'], ['plan', scene('corridor'), '--seed', 'x'], ['graph', '--frobnicate'], ['fly']]) {
+    const r = run(...args);
+    assert.equal(r.code, 2, args.join(' '));
+    assert.match(r.err, /usage:/);
+  }
+});
+
+test('an unreachable goal exits 1 with the reason, within the time limit', () => {
+  const s = JSON.parse(readFileSync(scene('obstacles'), 'utf8'));
+  s.goal.position = [2.6, 2.4];  // inside boxes[0]
+  let r = run('plan', writeTemp('inside.json', JSON.stringify(s)), '--json');
+  assert.equal(r.code, 1);
+  assert.equal(r.json().success, false);
+  assert.match(r.err, /no solution: the goal .* is inside boxes\[0\]/);
+
+  // A pen of walls around the goal: the search runs until its time limit and says so.
+  const pen = JSON.parse(readFileSync(scene('obstacles'), 'utf8'));
+  pen.walls = [[[8.2, 8.2], [9.8, 8.2]], [[9.8, 8.2], [9.8, 9.8]], [[9.8, 9.8], [8.2, 9.8]], [[8.2, 9.8], [8.2, 8.2]]]
+    .map(([from, to]) => ({ from, to, thickness: 0.1, height: 2 }));
+  const started = Date.now();
+  r = run('plan', writeTemp('pen.json', JSON.stringify(pen)), '--json', '--time-limit', '1.5');
+  const elapsed = (Date.now() - started) / 1000;
+  assert.equal(r.code, 1);
+  assert.match(r.err, /no solution: (time limit|the goal is unreachable)/);
+  assert.ok(r.json().plan_ms < 1500 + 100, `plan_ms ${r.json().plan_ms}`);
+  assert.ok(elapsed < 1.5 + 5, `took ${elapsed} s`);  // plus loading the database
+});
+
+test('mannequin writes a GLB', () => {
+  const out = path.join(tmp, 'm.glb');
+  const r = run('mannequin', '--out', out);
+  assert.equal(r.code, 0, r.err);
+  assert.equal(readFileSync(out).subarray(0, 4).toString(), 'glTF');
+});
