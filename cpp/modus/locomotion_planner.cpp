@@ -33,7 +33,7 @@ uint64_t state_key(int node, const GroundPose& p, double cell, double heading_bi
          static_cast<uint64_t>(ih);
 }
 
-double distance(double x0, double z0, double x1, double z1) { return std::hypot(x1 - x0, z1 - z0); }
+double distance(double x0, double z0, double x1, double z1) { return planar_length(x1 - x0, z1 - z0); }
 
 }  // namespace
 
@@ -42,7 +42,8 @@ int start_node_for_seed(const MotionGraph& graph, uint64_t seed) {
   return rng.below(static_cast<int>(graph.nodes.size()));
 }
 
-bool track_collides(const SegmentTrack& t, const GroundPose& origin, const Scene& scene, double margin) {
+bool track_collides(const SegmentTrack& t, const GroundPose& origin_pose, const Scene& scene, double margin) {
+  const GroundFrame origin(origin_pose);
   const size_t per_frame = t.radii.size();
   for (size_t s = 0; s < t.sample_frames.size(); ++s) {
     const Vec3 c = origin.apply(t.sample_centers[s]);
@@ -109,14 +110,16 @@ PlanResult plan_locomotion(const MotionGraph& graph, const Scene& scene, const P
     open.pop();
     result.expansions++;
     const SearchNode node = tree[id];
+    const GroundFrame frame(node.pose);
     for (int e : graph.out_edges[node.graph_node]) {
       const GraphEdge& edge = graph.edges[e];
       const SegmentTrack& track = graph.segments[edge.segment].track;
       if (track_collides(track, node.pose, scene, req.collision_margin_m)) continue;
       bool inside = true;
       for (int k : track.sample_frames) {
-        const GroundPose p = node.pose.compose(track.root[k]);
-        inside = inside && scene.inside_bounds(p.x, p.z, req.bounds_margin_m);
+        double x, z;
+        frame.place(track.root[k].x, track.root[k].z, x, z);
+        inside = inside && scene.inside_bounds(x, z, req.bounds_margin_m);
       }
       if (!inside) continue;
       any_free_edge = true;
@@ -124,8 +127,9 @@ PlanResult plan_locomotion(const MotionGraph& graph, const Scene& scene, const P
       int best_k = -1;
       double best_d = 1e300;
       for (int k = 1; k < static_cast<int>(track.root.size()); ++k) {
-        const GroundPose p = node.pose.compose(track.root[k]);
-        const double d = distance(p.x, p.z, req.goal_x, req.goal_z);
+        double x, z;
+        frame.place(track.root[k].x, track.root[k].z, x, z);
+        const double d = distance(x, z, req.goal_x, req.goal_z);
         if (d < best_d) best_d = d, best_k = k;
       }
       result.best_distance_m = std::min(result.best_distance_m, best_d);
@@ -145,7 +149,7 @@ PlanResult plan_locomotion(const MotionGraph& graph, const Scene& scene, const P
         result.plan_ms = elapsed_ms();
         return result;
       }
-      const GroundPose end = node.pose.compose(track.root.back());
+      const GroundPose end = frame.compose(track.root.back());
       if (!closed.insert(state_key(edge.to, end, req.closed_cell_m, heading_bin)).second) continue;
       const double g = node.g + track.length;
       tree.push_back({edge.to, end, g, id, e});

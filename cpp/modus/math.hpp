@@ -21,6 +21,10 @@ inline double wrap_angle(double a) {
   return a - kPi;
 }
 
+// Length of a vector on the floor plan. sqrt, unlike std::hypot, is exact in IEEE arithmetic
+// everywhere (the same bits natively and in WebAssembly) and much faster in glibc.
+inline double planar_length(double x, double z) { return std::sqrt(x * x + z * z); }
+
 inline Quat yaw_quat(double heading) { return Quat(Eigen::AngleAxisd(heading, Vec3::UnitY())); }
 
 // Heading of an orientation: the angle about +Y of its forward (+Z) axis projected on the floor.
@@ -49,6 +53,28 @@ struct GroundPose {
   Vec3 apply(const Vec3& p) const {
     const double c = std::cos(heading), s = std::sin(heading);
     return {x + c * p.x() + s * p.z(), p.y(), z - s * p.x() + c * p.z()};
+  }
+};
+
+// A ground pose with its sine and cosine worked out once, for placing many points.
+struct GroundFrame {
+  double x, z, heading, c, s;
+  explicit GroundFrame(const GroundPose& p)
+      : x(p.x), z(p.z), heading(p.heading), c(std::cos(p.heading)), s(std::sin(p.heading)) {}
+  Vec3 apply(const Vec3& p) const { return {x + c * p.x() + s * p.z(), p.y(), z - s * p.x() + c * p.z()}; }
+  GroundPose compose(const GroundPose& l) const {
+    return {x + c * l.x + s * l.z, z - s * l.x + c * l.z, wrap_angle(heading + l.heading)};
+  }
+  // Position only: where a point given in this frame lands on the floor.
+  void place(double lx, double lz, double& wx, double& wz) const {
+    wx = x + c * lx + s * lz;
+    wz = z - s * lx + c * lz;
+  }
+  // A floor point expressed in this frame.
+  void local(double wx, double wz, double& lx, double& lz) const {
+    const double dx = wx - x, dz = wz - z;
+    lx = c * dx - s * dz;
+    lz = s * dx + c * dz;
   }
 };
 

@@ -13,13 +13,14 @@ namespace {
 std::vector<Vec3> window_positions(const Skeleton& s, const Motion& m, int f, int window) {
   std::vector<Vec3> out;
   std::vector<Vec3> p(s.size());
-  const GroundPose origin = m.ground(f);
+  const GroundFrame origin(m.ground(f));
   for (int k = -window; k <= window; ++k) {
     const int g = std::clamp(f + k, 0, m.frames() - 1);
     forward_kinematics(s, m.root_positions[g], m.pose(g), p.data());
     for (const Vec3& q : p) {
-      const GroundPose local = origin.relative({q.x(), q.z(), 0.0});
-      out.push_back({local.x, q.y(), local.z});
+      double lx, lz;
+      origin.local(q.x(), q.z(), lx, lz);
+      out.push_back({lx, q.y(), lz});
     }
   }
   return out;

@@ -16,7 +16,11 @@ CollisionReport check_collisions(const Skeleton& s, const BodyModel& body, const
     for (const Capsule& c : body.capsules) {
       Vec3 a, b;
       capsule_endpoints(s, c, wp.data(), wr.data(), a, b);
+      const Vec3 mid = 0.5 * (a + b);
+      const double reach = 0.5 * (b - a).norm() + c.radius;
       for (const Box& box : scene.boxes) {
+        // Far from the footprint or above the box: no contact possible.
+        if (box.footprint_distance(mid.x(), mid.z()) > reach || mid.y() - reach > box.height) continue;
         if (segment_box_squared_distance(a, b, box) < c.radius * c.radius) {
           if (report.first_frame < 0) report.first_frame = f, report.first_box = box.name;
           hit = true;
@@ -46,7 +50,7 @@ QualityReport measure_quality(const Skeleton& s, const FootJoints& feet, const M
         // On the ground: low at both ends of the step.
         if (at(f, joint).y() > lowest + 0.03 || at(f + 1, joint).y() > lowest + 0.03) continue;
         const Vec3 d = at(f + 1, joint) - at(f, joint);
-        slide += std::hypot(d.x(), d.z());
+        slide += planar_length(d.x(), d.z());
         contact_frames++;
       }
     }

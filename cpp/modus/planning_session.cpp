@@ -41,7 +41,7 @@ const PlanOutcome& PlanningSession::plan(PlanRequest request) {
   outcome_.collisions = check_collisions(db_.skeleton, body_, scene_, m);
   outcome_.quality = measure_quality(db_.skeleton, graph_.feet, m);
   const GroundPose& end = outcome_.path.back();
-  outcome_.goal_error_m = std::hypot(end.x - request.goal_x, end.z - request.goal_z);
+  outcome_.goal_error_m = planar_length(end.x - request.goal_x, end.z - request.goal_z);
   outcome_.duration_s = (m.frames() - 1) / m.fps;
   return outcome_;
 }

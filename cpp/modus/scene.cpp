@@ -6,17 +6,18 @@
 namespace modus {
 
 double Box::squared_distance(const Vec3& p) const {
-  const GroundPose frame{center_x, center_z, yaw};
-  const GroundPose local = frame.relative({p.x(), p.z(), 0.0});
-  const double dx = std::max(std::abs(local.x) - half_x, 0.0);
-  const double dz = std::max(std::abs(local.z) - half_z, 0.0);
+  const double wx = p.x() - center_x, wz = p.z() - center_z;
+  const double lx = cos_yaw * wx - sin_yaw * wz, lz = sin_yaw * wx + cos_yaw * wz;
+  const double dx = std::max(std::abs(lx) - half_x, 0.0);
+  const double dz = std::max(std::abs(lz) - half_z, 0.0);
   const double dy = p.y() < 0.0 ? -p.y() : std::max(p.y() - height, 0.0);
   return dx * dx + dy * dy + dz * dz;
 }
 
 double Box::footprint_distance(double x, double z) const {
-  const GroundPose local = GroundPose{center_x, center_z, yaw}.relative({x, z, 0.0});
-  return std::hypot(std::max(std::abs(local.x) - half_x, 0.0), std::max(std::abs(local.z) - half_z, 0.0));
+  const double wx = x - center_x, wz = z - center_z;
+  const double lx = cos_yaw * wx - sin_yaw * wz, lz = sin_yaw * wx + cos_yaw * wz;
+  return planar_length(std::max(std::abs(lx) - half_x, 0.0), std::max(std::abs(lz) - half_z, 0.0));
 }
 
 double Box::bounding_radius() const { return std::sqrt(half_x * half_x + half_z * half_z); }

@@ -13,8 +13,15 @@ struct Box {
   double center_x = 0, center_z = 0;
   double half_x = 0, half_z = 0;  // half sizes along the box's own axes
   double height = 0;              // from the floor up
-  double yaw = 0;                 // radians about +Y
-  std::string name;               // "boxes[3]", "walls[0]": for messages
+  double yaw = 0;                 // radians about +Y; change it with set_yaw
+  double cos_yaw = 1, sin_yaw = 0;
+  std::string name;  // "boxes[3]", "walls[0]": for messages
+
+  void set_yaw(double radians) {
+    yaw = radians;
+    cos_yaw = std::cos(radians);
+    sin_yaw = std::sin(radians);
+  }
 
   // Squared distance from a point to the box (0 inside).
   double squared_distance(const Vec3& p) const;

@@ -84,7 +84,7 @@ Scene parse_scene_json(const std::string& text, const std::string& source) {
       b.half_x = sx / 2.0;
       b.half_z = sz / 2.0;
       b.height = f.positive("height", 1.0);
-      b.yaw = deg_to_rad(f.number("yaw_deg", 0.0));
+      b.set_yaw(deg_to_rad(f.number("yaw_deg", 0.0)));
       b.name = path;
       scene.boxes.push_back(b);
     }
@@ -97,14 +97,14 @@ Scene parse_scene_json(const std::string& text, const std::string& source) {
       const Fields f(walls[i], path, source);
       const auto [x0, z0] = f.pair("from");
       const auto [x1, z1] = f.pair("to");
-      const double length = std::hypot(x1 - x0, z1 - z0);
+      const double length = planar_length(x1 - x0, z1 - z0);
       if (length < 1e-6) f.fail(f.at("to"), "must differ from 'from'");
       const double thickness = f.positive("thickness", 0.1);
       Box b;
       b.center_x = (x0 + x1) / 2.0;
       b.center_z = (z0 + z1) / 2.0;
       // The wall's own x axis runs from 'from' to 'to'; it extends by half its thickness past both ends.
-      b.yaw = std::atan2(-(z1 - z0), x1 - x0);
+      b.set_yaw(std::atan2(-(z1 - z0), x1 - x0));
       b.half_x = length / 2.0 + thickness / 2.0;
       b.half_z = thickness / 2.0;
       b.height = f.positive("height", 2.4);

@@ -8,9 +8,10 @@ SegmentTrack make_segment_track(const Skeleton& skeleton, const BodyModel& body,
                                 int last_frame, int sample_step) {
   SegmentTrack t;
   const GroundPose origin = motion.ground(first_frame);
+  const GroundFrame origin_frame(origin);
   for (int f = first_frame; f <= last_frame; ++f) t.root.push_back(origin.relative(motion.ground(f)));
   for (size_t i = 1; i < t.root.size(); ++i)
-    t.length += std::hypot(t.root[i].x - t.root[i - 1].x, t.root[i].z - t.root[i - 1].z);
+    t.length += planar_length(t.root[i].x - t.root[i - 1].x, t.root[i].z - t.root[i - 1].z);
 
   const int n = last_frame - first_frame;
   for (int k = 0; k < n; k += sample_step) t.sample_frames.push_back(k);
@@ -31,8 +32,9 @@ SegmentTrack make_segment_track(const Skeleton& skeleton, const BodyModel& body,
       Vec3 a, b;
       capsule_endpoints(skeleton, c, wp.data(), wr.data(), a, b);
       for (const Vec3& p : {a, Vec3(0.5 * (a + b)), b}) {
-        const GroundPose local = origin.relative({p.x(), p.z(), 0.0});
-        t.points.push_back({local.x, p.y(), local.z});
+        double lx, lz;
+        origin_frame.local(p.x(), p.z(), lx, lz);
+        t.points.push_back({lx, p.y(), lz});
       }
     }
     Vec3 centre = Vec3::Zero();
@@ -41,7 +43,7 @@ SegmentTrack make_segment_track(const Skeleton& skeleton, const BodyModel& body,
     centre.y() = 0.0;
     double r = 0.0;
     for (size_t i = start; i < t.points.size(); ++i)
-      r = std::max(r, std::hypot(t.points[i].x() - centre.x(), t.points[i].z() - centre.z()) + t.radii[i - start]);
+      r = std::max(r, planar_length(t.points[i].x() - centre.x(), t.points[i].z() - centre.z()) + t.radii[i - start]);
     t.sample_centers.push_back(centre);
     t.sample_radii.push_back(r);
   }

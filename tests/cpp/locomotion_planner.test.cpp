@@ -76,7 +76,7 @@ TEST_CASE("unreachable goals fail with a reason, within the limits") {
       w.center_z = 9.0 + (yaw == 0.0 ? side * 0.8 : 0.0);
       w.half_x = 0.9;
       w.half_z = 0.05;
-      w.yaw = yaw;
+      w.set_yaw(yaw);
       w.height = 2;
       w.name = "pen";
       walled.boxes.push_back(w);

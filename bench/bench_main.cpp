@@ -1,0 +1,71 @@
+// Native benchmark: graph build and plan times for the default database, as JSON on stdout.
+// bench/run.mjs runs it beside the WebAssembly build of the same code.
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "modus/manifest_json.hpp"
+#include "modus/planning_session.hpp"
+#include "modus/scene_json.hpp"
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string root = argc > 1 ? argv[1] : ".";
+  const int runs = argc > 2 ? std::max(1, std::atoi(argv[2])) : 10;
+  modus::PlanningSession session;
+  const modus::Manifest m = modus::parse_manifest_json(read_text(root + "/assets/mocap/cmu69.json"), "cmu69.json");
+  for (const modus::ManifestClip& c : m.clips) {
+    modus::ImportOptions o;
+    o.unit_m = m.unit_m;
+    o.first_frame = c.first_frame;
+    o.last_frame = c.last_frame;
+    session.add_clip(c.file, c.label, read_text(root + "/" + m.data_dir + "/" + c.file), o);
+  }
+  std::vector<double> build;
+  for (int i = 0; i < runs; ++i) build.push_back(session.build_graph());
+  nlohmann::json out = {{"platform", "native"},
+                        {"runs", runs},
+                        {"graph_build_ms", median(build)},
+                        {"nodes", session.graph().nodes.size()}};
+  for (const char* name : {"corridor", "obstacles"}) {
+    const std::string path = root + "/assets/scenes/" + name + ".json";
+    session.set_scene(modus::parse_scene_json(read_text(path), path));
+    std::vector<double> times, search;
+    int solved = 0;
+    for (int seed = 1; seed <= runs; ++seed) {
+      modus::PlanRequest r;
+      r.goal_x = session.scene().goal_x;
+      r.goal_z = session.scene().goal_z;
+      r.goal_radius = session.scene().goal_radius;
+      r.seed = static_cast<uint64_t>(seed);
+      const auto t0 = std::chrono::steady_clock::now();
+      const modus::PlanOutcome& o = session.plan(r);
+      times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      solved += o.result.success;
+      search.push_back(o.result.plan_ms);
+    }
+    out["plan_ms"][name] = median(search);
+    out["plan_total_ms"][name] = median(times);
+    out["success_rate"][name] = static_cast<double>(solved) / runs;
+  }
+  std::cout << out.dump() << "\n";
+  return 0;
+}
