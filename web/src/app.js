@@ -1,0 +1,332 @@
+import { Viewer } from './viewer.js';
+import { SceneView } from './scene-view.js';
+import { Character } from './character.js';
+import { Playback } from './playback.js';
+import { PlannerClient } from './planner-client.js';
+
+/** @typedef {import('./panel.js').Panel} Panel */
+/** @typedef {import('./worker/protocol.js').DatabaseInfo} DatabaseInfo */
+/** @typedef {import('./worker/protocol.js').PlanResult} PlanResult */
+
+const DEG = Math.PI / 180;
+/** A pointer that moves less than this between down and up is a click, not an orbit drag. */
+const CLICK_SLOP_PX = 5;
+
+/**
+ * The demo page: ties the viewer, scene, character, playback, panel and planner client
+ * together. User actions (scene change, plan, database load) run one at a time, in order.
+ */
+export class ModusApp {
+  /**
+   * @param {object} options
+   * @param {HTMLElement} options.container  Element for the 3D view.
+   * @param {Panel} options.panel
+   * @param {PlannerClient} [options.client]
+   */
+  constructor({ container, panel, client = new PlannerClient() }) {
+    this.panel = panel;
+    this.client = client;
+    this.viewer = new Viewer(container);
+    this.sceneView = new SceneView();
+    this.viewer.scene.add(this.sceneView.group);
+
+    /** @type {string[]} */
+    this.sceneNames = [];
+    /** @type {string | null} */
+    this.sceneName = null;
+    /** @type {object | null} */
+    this.scene = null;
+    /** @type {Character | null} */
+    this.character = null;
+    /** @type {PlanResult | null} motion being shown */
+    this.motion = null;
+    /** @type {string} */
+    this.status = 'loading';
+
+    /** @type {Map<string, object>} */
+    this._sceneCache = new Map();
+    this._queue = Promise.resolve();
+    this._busy = false;
+
+    this.playback = new Playback(
+      { button: panel.playButton, slider: panel.scrubber, label: panel.timeLabel },
+      {
+        onFrame: (frame) => {
+          if (this.motion && this.character) this.character.applyFrame(this.motion.motion, this.motion.stride, frame);
+          this.viewer.invalidate();
+        },
+        onPlayingChange: (playing) => {
+          if (playing) this._setStatus('playing');
+          else if (this.status === 'playing') this._setStatus('ready');
+        },
+      },
+    );
+    this.viewer.onFrame((dt) => this.playback.update(dt));
+
+    this._bindInput();
+    this._setStatus('loading');
+
+    // Centre the 3D view in the area not covered by the panel and the playback bar.
+    const fitInset = () => {
+      const rect = panel.root.getBoundingClientRect();
+      const bar = panel.playButton.closest('footer')?.getBoundingClientRect();
+      const wide = window.innerWidth > 720; // else the panel spans the top (see style.css)
+      this.viewer.setInsets({
+        left: wide ? rect.right : 0,
+        top: wide ? 0 : rect.bottom,
+        bottom: bar ? window.innerHeight - bar.top : 0,
+      });
+    };
+    fitInset();
+    window.addEventListener('resize', fitInset);
+    new ResizeObserver(fitInset).observe(panel.root); // its height follows its content
+  }
+
+  /** Loads the scene list and the default database, then shows the first scene. */
+  start() {
+    return this._enqueue(async () => {
+      const [names, info] = await Promise.all([fetchJson('scenes/index.json'), this.client.init()]);
+      if (!Array.isArray(names) || names.length === 0) throw new Error('scenes/index.json lists no scenes');
+      this.sceneNames = names.map(String);
+      await this._useDatabase(info, info.database || 'default database');
+      await this._loadScene(this.sceneNames[0]);
+      this._setStatus('ready');
+    }, 'loading');
+  }
+
+  /**
+   * Switches to a scene by name (from scenes/index.json).
+   * @param {string} name
+   * @returns {Promise<void>}
+   */
+  setScene(name) {
+    return this._enqueue(async () => {
+      await this._loadScene(name);
+      this._setStatus('ready');
+    }, 'loading');
+  }
+
+  /**
+   * Plans from the scene start to (x, z), then plays the motion in a loop.
+   * Resolves with the module's plan summary, also when the planner reported
+   * success: false (the page then shows the error); rejects for other failures.
+   * @param {{x: number, z: number, seed?: number, timeLimit?: number}} goal
+   * @returns {Promise<object>}
+   */
+  plan({ x, z, seed = 1, timeLimit = 10 }) {
+    return this._enqueue(async () => {
+      x = Number(x);
+      z = Number(z);
+      if (!Number.isFinite(x) || !Number.isFinite(z)) throw new Error('plan: the goal needs numeric x and z');
+      this._clearMotion();
+      this.sceneView.setGoal(x, z);
+      this.panel.setGoal(x, z);
+      let result;
+      try {
+        result = await this.client.plan({ x, z, seed, timeLimit });
+      } catch (err) {
+        if (err?.summary) {
+          this.panel.showSummary(err.summary);
+          this._showError(err);
+          return err.summary;
+        }
+        throw err;
+      }
+      this.motion = result;
+      this.sceneView.setPath(result.path);
+      this.panel.showSummary(result.summary);
+      this.playback.setMotion(result.frames, result.fps);
+      this.playback.play(); // → status 'playing'
+      return result.summary;
+    }, 'planning');
+  }
+
+  /**
+   * Replaces the database with BVH files and rebuilds the graph and the mannequin.
+   * On failure the previous database stays in use.
+   * @param {Iterable<File | import('./worker/protocol.js').ClipSource>} files
+   * @returns {Promise<object>} the GraphSummary
+   */
+  loadClips(files) {
+    const list = [...files];
+    return this._enqueue(async () => {
+      const info = await this.client.loadClips(list);
+      await this._useDatabase(info, `${list.length} file${list.length === 1 ? '' : 's'}`);
+      this._setStatus('ready');
+      return info.graph;
+    }, 'loading');
+  }
+
+  /** Goes back to the default database (mocap/manifest.json). */
+  loadDefaultDatabase() {
+    return this._enqueue(async () => {
+      const info = await this.client.init();
+      await this._useDatabase(info, info.database || 'default database');
+      this._setStatus('ready');
+      return info.graph;
+    }, 'loading');
+  }
+
+  // -------------------------------------------------------------------------------------
+
+  /**
+   * Runs `task` after the previous ones; shows `status` meanwhile and errors in the page.
+   * @template T
+   * @param {() => Promise<T>} task
+   * @param {string} status
+   * @returns {Promise<T>}
+   */
+  _enqueue(task, status) {
+    const run = async () => {
+      this._busy = true;
+      this.panel.clearError();
+      this._setStatus(status);
+      try {
+        return await task();
+      } catch (err) {
+        this._showError(err);
+        throw err;
+      } finally {
+        this._busy = false;
+        this.viewer.invalidate();
+      }
+    };
+    const result = this._queue.then(run, run);
+    this._queue = result.catch(() => {});
+    return result;
+  }
+
+  /** @param {string} name */
+  async _loadScene(name) {
+    if (!this.sceneNames.includes(name)) {
+      throw new Error(`unknown scene "${name}" (have: ${this.sceneNames.join(', ')})`);
+    }
+    let scene = this._sceneCache.get(name);
+    if (!scene) {
+      scene = await fetchJson(`scenes/${encodeURIComponent(name)}.json`);
+      this._sceneCache.set(name, scene);
+    }
+    await this.client.setScene(scene);
+    this.scene = scene;
+    this.sceneName = name;
+    this._clearMotion();
+    this.sceneView.build(scene);
+    this.panel.setScenes(this.sceneNames, name);
+    const goal = scene.goal?.position ?? scene.start?.position ?? [0, 0];
+    this.panel.setGoal(goal[0], goal[1]);
+    this.panel.showSummary(null);
+    this.viewer.frame(this.sceneView.bounds, (scene.start?.heading_deg ?? 0) * DEG);
+  }
+
+  /** @param {DatabaseInfo} info @param {string} source */
+  async _useDatabase(info, source) {
+    let character;
+    try {
+      character = await Character.fromGlb(info.mannequin, info.joints);
+    } catch (err) {
+      // The worker already uses the new skeleton: never drive the old mannequin with it.
+      this.character?.dispose();
+      this.character = null;
+      throw err;
+    }
+    this._clearMotion();
+    this.character?.dispose();
+    this.character = character;
+    this.viewer.scene.add(character.root);
+    this._showCharacterAtStart();
+    this.panel.showDatabase(info.graph, source, info.clipNames);
+  }
+
+  /** Drops the shown motion and path; the character waits at the start. */
+  _clearMotion() {
+    this.motion = null;
+    this.playback.setMotion(0, 60);
+    this.sceneView.setPath(null);
+    this._showCharacterAtStart();
+  }
+
+  _showCharacterAtStart() {
+    if (!this.character || !this.scene?.start?.position) return;
+    const [x, z] = this.scene.start.position;
+    this.character.showRestPose(x, z, (this.scene.start.heading_deg ?? 0) * DEG);
+  }
+
+  /** @param {string} status */
+  _setStatus(status) {
+    this.status = status;
+    this.panel.setStatus(status);
+  }
+
+  /** @param {unknown} err */
+  _showError(err) {
+    const message = (err instanceof Error ? err.message : String(err)).replace(/\s+/g, ' ').trim() || 'unknown error';
+    this._setStatus(`error: ${message}`);
+    this.panel.showError(message);
+  }
+
+  _bindInput() {
+    const canvas = this.viewer.renderer.domElement;
+    /** @type {{x: number, y: number} | null} */
+    let down = null;
+    canvas.addEventListener('pointerdown', (e) => {
+      down = e.button === 0 ? { x: e.clientX, y: e.clientY } : null;
+    });
+    canvas.addEventListener('pointerup', (e) => {
+      if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > CLICK_SLOP_PX) return;
+      down = null;
+      if (this._busy || !this.scene) return;
+      const point = this.viewer.groundPoint(e.clientX, e.clientY);
+      // The error is already shown in the page; nothing else to do with it here.
+      if (point) this.plan({ x: round2(point.x), z: round2(point.z) }).catch(() => {});
+    });
+    const hover = (point) => {
+      this.sceneView.setHover(point);
+      this.viewer.invalidate();
+    };
+    canvas.addEventListener('pointermove', (e) => {
+      hover(this.scene && !this._busy ? this.viewer.groundPoint(e.clientX, e.clientY) : null);
+    });
+    canvas.addEventListener('pointerleave', () => hover(null));
+
+    const ignore = () => {};
+    this.panel.sceneSelect.addEventListener('change', () => {
+      this.setScene(this.panel.sceneSelect.value)
+        .catch(() => this.panel.setScenes(this.sceneNames, this.sceneName ?? ''));
+    });
+    this.panel.planButton.addEventListener('click', () => {
+      const goal = this.sceneView.goalPosition();
+      this.plan(goal).catch(ignore);
+    });
+    this.panel.fileInput.addEventListener('change', () => {
+      const files = [...(this.panel.fileInput.files ?? [])];
+      this.panel.fileInput.value = ''; // the same files can be picked again
+      if (files.length > 0) this.loadClips(files).catch(ignore);
+    });
+    this.panel.defaultButton.addEventListener('click', () => this.loadDefaultDatabase().catch(ignore));
+
+    // Space toggles playback, unless a form control has the focus.
+    window.addEventListener('keydown', (e) => {
+      if (e.code !== 'Space' || e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement
+        || e.target instanceof HTMLButtonElement) return;
+      e.preventDefault();
+      if (this.playback.playing) this.playback.pause();
+      else this.playback.play();
+    });
+  }
+}
+
+/** @param {number} v */
+function round2(v) {
+  return Math.round(v * 100) / 100;
+}
+
+/** Fetches JSON relative to the page. @param {string} url */
+async function fetchJson(url) {
+  const response = await fetch(url);
+  if (!response.ok) throw new Error(`${url}: HTTP ${response.status}`);
+  try {
+    return await response.json();
+  } catch (err) {
+    throw new Error(`${url}: invalid JSON (${err instanceof Error ? err.message : err})`);
+  }
+}

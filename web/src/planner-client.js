@@ -1,0 +1,131 @@
+import { RequestType } from './worker/protocol.js';
+import { PlannerError } from './planner-error.js';
+
+/** @typedef {import('./worker/protocol.js').ClipSource} ClipSource */
+/** @typedef {import('./worker/protocol.js').DatabaseInfo} DatabaseInfo */
+/** @typedef {import('./worker/protocol.js').PlanResult} PlanResult */
+
+/**
+ * Promise API over the planner worker, which owns the Modus wasm module.
+ *
+ * Every method resolves with the worker's result or rejects with a {@link PlannerError};
+ * a rejected call leaves the client usable. Requests are served in call order.
+ *
+ * @example
+ * const client = new PlannerClient();
+ * await client.init();                       // default database: mocap/manifest.json
+ * await client.setScene(await (await fetch('scenes/obstacles.json')).json());
+ * const { summary, motion, stride, frames } = await client.plan({ x: 9, z: 9 });
+ */
+export class PlannerClient {
+  /**
+   * @param {object} [options]
+   * @param {Worker} [options.worker]  An existing planner worker (default: a new one).
+   */
+  constructor({ worker } = {}) {
+    /** @type {Worker} */
+    this.worker = worker ?? new Worker(new URL('./worker/planner-worker.js', import.meta.url),
+      { type: 'module', name: 'modus-planner' });
+    /** @type {Map<number, {resolve: Function, reject: Function}>} */
+    this._pending = new Map();
+    this._nextId = 1;
+    /** @type {string | null} set once the worker itself has failed (e.g. its script did not load) */
+    this._broken = null;
+
+    this.worker.addEventListener('message', (event) => this._onMessage(event.data));
+    // An error outside a request (e.g. the worker script failed to load) fails all pending calls.
+    this.worker.addEventListener('error', (event) => {
+      event.preventDefault();
+      this._broken = event.message || 'the planner worker failed to start';
+      this._failAll(this._broken);
+    });
+    this.worker.addEventListener('messageerror', () => this._failAll('unreadable message from the planner worker'));
+  }
+
+  /**
+   * Loads the default database (the manifest and the BVH files it lists) and builds the graph.
+   * @param {object} [options]
+   * @param {string} [options.manifestUrl='mocap/manifest.json']  Resolved against the page URL.
+   * @returns {Promise<DatabaseInfo>}
+   */
+  init({ manifestUrl = 'mocap/manifest.json' } = {}) {
+    // The worker resolves relative URLs against its own script, so send an absolute one.
+    return this._request(RequestType.INIT, { manifestUrl: new URL(manifestUrl, document.baseURI).href });
+  }
+
+  /**
+   * Sets the scene used by the following plans.
+   * @param {object} scene  Scene object in the assets/scenes/*.json format.
+   * @returns {Promise<void>}
+   */
+  setScene(scene) {
+    return this._request(RequestType.SET_SCENE, { scene });
+  }
+
+  /**
+   * Plans from the scene start to the goal (x, z). Rejects with a PlannerError (with
+   * `summary`) when the planner reports `success: false`.
+   * @param {object} goal
+   * @param {number} goal.x            Goal x, metres.
+   * @param {number} goal.z            Goal z, metres.
+   * @param {number} [goal.seed=1]     Random seed.
+   * @param {number} [goal.timeLimit=10]  Time limit, seconds.
+   * @returns {Promise<PlanResult>}
+   */
+  plan({ x, z, seed = 1, timeLimit = 10 }) {
+    return this._request(RequestType.PLAN, { x, z, seed, timeLimit });
+  }
+
+  /**
+   * Replaces the database with these BVH clips and rebuilds the graph; on failure the
+   * previous database stays in use. File objects are read as text here; their clip name
+   * is the file name without extension.
+   * @param {Iterable<File | ClipSource>} files
+   * @returns {Promise<DatabaseInfo>}
+   */
+  async loadClips(files) {
+    const clips = await Promise.all([...files].map(async (file) => {
+      if (typeof File !== 'undefined' && file instanceof File) {
+        return { name: file.name.replace(/\.bvh$/i, ''), text: await file.text() };
+      }
+      return file;
+    }));
+    return this._request(RequestType.LOAD_CLIPS, { clips });
+  }
+
+  /** Stops the worker; pending calls reject. */
+  dispose() {
+    this.worker.terminate();
+    this._broken = 'the planner client was disposed';
+    this._failAll('the planner client was disposed');
+  }
+
+  /**
+   * @param {string} type
+   * @param {object} fields
+   * @returns {Promise<any>}
+   */
+  _request(type, fields) {
+    if (this._broken) return Promise.reject(new PlannerError(this._broken));
+    const id = this._nextId++;
+    return new Promise((resolve, reject) => {
+      this._pending.set(id, { resolve, reject });
+      this.worker.postMessage({ id, type, ...fields });
+    });
+  }
+
+  /** @param {import('./worker/protocol.js').Response} message */
+  _onMessage(message) {
+    const pending = this._pending.get(message?.id);
+    if (!pending) return;
+    this._pending.delete(message.id);
+    if (message.ok) pending.resolve(message.result);
+    else pending.reject(new PlannerError(message.error?.message ?? 'unknown planner error', message.error?.summary));
+  }
+
+  /** @param {string} message */
+  _failAll(message) {
+    for (const { reject } of this._pending.values()) reject(new PlannerError(message));
+    this._pending.clear();
+  }
+}

@@ -1,0 +1,286 @@
+import * as THREE from 'three';
+import { Line2 } from 'three/addons/lines/Line2.js';
+import { LineGeometry } from 'three/addons/lines/LineGeometry.js';
+import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
+
+const DEG = Math.PI / 180;
+
+const COLORS = {
+  floor: 0xf5f2ec,
+  outside: 0xc9cfd6,
+  grid: 0x8a96a3,
+  box: 0xd98a5f,
+  wall: 0xaab6c4,
+  edge: 0x4b4038,
+  start: 0x2f9e6a,
+  goal: 0xe2513f,
+  path: 0x2f6fe0,
+  hover: 0x2f6fe0,
+};
+
+/**
+ * Three.js meshes of one scene (the assets/scenes/*.json format): floor with grid, boxes,
+ * walls, start and goal markers, and the planned ground path. Everything lives in `group`.
+ *
+ * Scene conventions: x, z on the floor (metres), Y up; yaw and heading are rotations
+ * about +Y in degrees, 0 facing +Z, positive counter-clockwise seen from above.
+ */
+export class SceneView {
+  constructor() {
+    this.group = new THREE.Group();
+    this.group.name = 'scene-view';
+
+    /** Scene content rebuilt by build(). */
+    this._content = new THREE.Group();
+    this.group.add(this._content);
+
+    /** Floor rectangle in x, z: the scene's bounds, or the extent of its content. */
+    this.bounds = { min: [-5, -5], max: [5, 5] };
+
+    this._goal = this._makeGoalMarker(0.25);
+    this._hover = this._makeRing(0.16, 0.2, COLORS.hover, 0.55);
+    this._hover.visible = false;
+    this.group.add(this._goal, this._hover);
+
+    this._pathMaterial = new LineMaterial({ color: COLORS.path, linewidth: 4, worldUnits: false,
+      transparent: true, opacity: 0.9, depthWrite: false });
+    /** @type {Line2 | null} */
+    this._path = null;
+  }
+
+  /**
+   * Replaces the content with this scene's floor, obstacles and markers.
+   * @param {object} scene  Parsed scene JSON.
+   */
+  build(scene) {
+    this._disposeContent();
+    this.setPath(null);
+
+    const boxes = Array.isArray(scene.boxes) ? scene.boxes : [];
+    const walls = Array.isArray(scene.walls) ? scene.walls : [];
+    this.bounds = floorBounds(scene, boxes, walls);
+    this._addFloor(this.bounds, Boolean(scene.bounds));
+
+    const boxMaterial = new THREE.MeshStandardMaterial({ color: COLORS.box, roughness: 0.75 });
+    for (const box of boxes) {
+      const [sx, sz] = box.size;
+      const height = box.height ?? 1;
+      const mesh = this._solid(new THREE.BoxGeometry(sx, height, sz), boxMaterial);
+      mesh.position.set(box.center[0], height / 2, box.center[1]);
+      mesh.rotation.y = (box.yaw_deg ?? 0) * DEG;
+    }
+
+    const wallMaterial = new THREE.MeshStandardMaterial({ color: COLORS.wall, roughness: 0.85,
+      transparent: true, opacity: 0.78 });
+    for (const wall of walls) {
+      const dx = wall.to[0] - wall.from[0];
+      const dz = wall.to[1] - wall.from[1];
+      const thickness = wall.thickness ?? 0.1;
+      const height = wall.height ?? 2.4;
+      // Lengthen by the thickness so walls meeting at a corner close it.
+      const length = Math.hypot(dx, dz) + thickness;
+      const mesh = this._solid(new THREE.BoxGeometry(length, height, thickness), wallMaterial);
+      mesh.position.set((wall.from[0] + wall.to[0]) / 2, height / 2, (wall.from[1] + wall.to[1]) / 2);
+      mesh.rotation.y = Math.atan2(-dz, dx); // local +X along from → to
+    }
+
+    if (scene.start?.position) {
+      const start = this._makeStartMarker();
+      start.position.set(scene.start.position[0], 0, scene.start.position[1]);
+      start.rotation.y = (scene.start.heading_deg ?? 0) * DEG;
+      this._content.add(start);
+    }
+
+    const radius = scene.goal?.radius ?? 0.25;
+    this.group.remove(this._goal);
+    disposeTree(this._goal);
+    this._goal = this._makeGoalMarker(radius);
+    this.group.add(this._goal);
+    const goal = scene.goal?.position ?? scene.start?.position ?? [0, 0];
+    this.setGoal(goal[0], goal[1]);
+  }
+
+  /** Moves the goal marker. @param {number} x @param {number} z */
+  setGoal(x, z) {
+    this._goal.position.set(x, 0, z);
+  }
+
+  /** Where the goal marker is. @returns {{x: number, z: number}} */
+  goalPosition() {
+    return { x: this._goal.position.x, z: this._goal.position.z };
+  }
+
+  /** Shows a faint ring where a click would set the goal; null hides it. @param {THREE.Vector3 | null} point */
+  setHover(point) {
+    this._hover.visible = Boolean(point);
+    if (point) this._hover.position.set(point.x, 0.006, point.z);
+  }
+
+  /**
+   * Draws the planned ground path slightly above the floor; null removes it.
+   * @param {Float32Array | null} path  x, z pairs.
+   */
+  setPath(path) {
+    if (this._path) {
+      this.group.remove(this._path);
+      this._path.geometry.dispose();
+      this._path = null;
+    }
+    if (!path || path.length < 4) return;
+    const positions = new Float32Array((path.length / 2) * 3);
+    for (let i = 0, j = 0; i + 1 < path.length; i += 2, j += 3) {
+      positions[j] = path[i];
+      positions[j + 1] = 0.02;
+      positions[j + 2] = path[i + 1];
+    }
+    const geometry = new LineGeometry();
+    geometry.setPositions(positions);
+    this._path = new Line2(geometry, this._pathMaterial);
+    this._path.computeLineDistances();
+    this._path.renderOrder = 1;
+    this.group.add(this._path);
+  }
+
+  /** @param {THREE.BufferGeometry} geometry @param {THREE.Material} material */
+  _solid(geometry, material) {
+    const mesh = new THREE.Mesh(geometry, material);
+    mesh.castShadow = true;
+    mesh.receiveShadow = true;
+    // Dark outlines keep the shapes readable under flat lighting.
+    const edges = new THREE.LineSegments(new THREE.EdgesGeometry(geometry),
+      new THREE.LineBasicMaterial({ color: COLORS.edge, transparent: true, opacity: 0.35 }));
+    mesh.add(edges);
+    this._content.add(mesh);
+    return mesh;
+  }
+
+  /** @param {{min: number[], max: number[]}} b @param {boolean} bounded */
+  _addFloor(b, bounded) {
+    const width = b.max[0] - b.min[0];
+    const depth = b.max[1] - b.min[1];
+    const cx = (b.min[0] + b.max[0]) / 2;
+    const cz = (b.min[1] + b.max[1]) / 2;
+
+    // Ground around the floor, so the floor edge reads as the edge of the walkable area.
+    const outside = new THREE.Mesh(new THREE.CircleGeometry(Math.max(width, depth) * 3 + 20, 64),
+      new THREE.MeshStandardMaterial({ color: COLORS.outside, roughness: 1 }));
+    outside.rotation.x = -Math.PI / 2;
+    outside.position.set(cx, -0.002, cz);
+    outside.receiveShadow = true;
+    this._content.add(outside);
+
+    const floor = new THREE.Mesh(new THREE.PlaneGeometry(width, depth),
+      new THREE.MeshStandardMaterial({ color: COLORS.floor, roughness: 0.95 }));
+    floor.rotation.x = -Math.PI / 2;
+    floor.position.set(cx, 0, cz);
+    floor.receiveShadow = true;
+    this._content.add(floor);
+
+    // 1 m grid on whole metres, over the floor only.
+    const points = [];
+    for (let x = Math.ceil(b.min[0]); x <= b.max[0]; x++) {
+      points.push(new THREE.Vector3(x, 0.003, b.min[1]), new THREE.Vector3(x, 0.003, b.max[1]));
+    }
+    for (let z = Math.ceil(b.min[1]); z <= b.max[1]; z++) {
+      points.push(new THREE.Vector3(b.min[0], 0.003, z), new THREE.Vector3(b.max[0], 0.003, z));
+    }
+    const grid = new THREE.LineSegments(new THREE.BufferGeometry().setFromPoints(points),
+      new THREE.LineBasicMaterial({ color: COLORS.grid, transparent: true, opacity: 0.3, depthWrite: false }));
+    this._content.add(grid);
+
+    if (bounded) {
+      const border = new THREE.LineLoop(new THREE.BufferGeometry().setFromPoints([
+        new THREE.Vector3(b.min[0], 0.004, b.min[1]), new THREE.Vector3(b.max[0], 0.004, b.min[1]),
+        new THREE.Vector3(b.max[0], 0.004, b.max[1]), new THREE.Vector3(b.min[0], 0.004, b.max[1]),
+      ]), new THREE.LineBasicMaterial({ color: 0x59636e }));
+      this._content.add(border);
+    }
+  }
+
+  _makeStartMarker() {
+    const marker = new THREE.Group();
+    marker.name = 'start';
+    marker.add(this._makeRing(0.26, 0.32, COLORS.start, 0.95));
+    // Arrow along local +Z (the start heading).
+    const shape = new THREE.Shape();
+    shape.moveTo(-0.12, 0.34);
+    shape.lineTo(0.12, 0.34);
+    shape.lineTo(0, 0.58);
+    shape.closePath();
+    const arrow = new THREE.Mesh(new THREE.ShapeGeometry(shape),
+      new THREE.MeshBasicMaterial({ color: COLORS.start, side: THREE.DoubleSide }));
+    arrow.rotation.x = Math.PI / 2; // shape +Y → world +Z
+    arrow.position.y = 0.01;
+    marker.add(arrow);
+    return marker;
+  }
+
+  /** @param {number} radius */
+  _makeGoalMarker(radius) {
+    const marker = new THREE.Group();
+    marker.name = 'goal';
+    marker.add(this._makeRing(Math.max(radius - 0.05, 0.02), radius, COLORS.goal, 0.95));
+    const disc = new THREE.Mesh(new THREE.CircleGeometry(radius - 0.05, 40),
+      new THREE.MeshBasicMaterial({ color: COLORS.goal, transparent: true, opacity: 0.18, depthWrite: false }));
+    disc.rotation.x = -Math.PI / 2;
+    disc.position.y = 0.007;
+    marker.add(disc);
+    const poleMaterial = new THREE.MeshStandardMaterial({ color: COLORS.goal, roughness: 0.5 });
+    const pole = new THREE.Mesh(new THREE.CylinderGeometry(0.015, 0.015, 1.1, 12), poleMaterial);
+    pole.position.y = 0.55;
+    pole.castShadow = true;
+    const flag = new THREE.Mesh(new THREE.SphereGeometry(0.06, 20, 12), poleMaterial);
+    flag.position.y = 1.12;
+    flag.castShadow = true;
+    marker.add(pole, flag);
+    return marker;
+  }
+
+  /** A flat ring on the floor. */
+  _makeRing(inner, outer, color, opacity) {
+    const ring = new THREE.Mesh(new THREE.RingGeometry(inner, outer, 48),
+      new THREE.MeshBasicMaterial({ color, transparent: opacity < 1, opacity, depthWrite: false }));
+    ring.rotation.x = -Math.PI / 2;
+    ring.position.y = 0.008;
+    return ring;
+  }
+
+  _disposeContent() {
+    for (const child of [...this._content.children]) {
+      this._content.remove(child);
+      disposeTree(child);
+    }
+  }
+}
+
+/** Frees geometries and materials of an object tree. @param {THREE.Object3D} root */
+function disposeTree(root) {
+  root.traverse((object) => {
+    object.geometry?.dispose();
+    const materials = Array.isArray(object.material) ? object.material : [object.material];
+    for (const material of materials) material?.dispose();
+  });
+}
+
+/**
+ * The floor rectangle: scene.bounds if given, else everything in the scene plus a margin.
+ * @returns {{min: number[], max: number[]}}
+ */
+function floorBounds(scene, boxes, walls) {
+  if (scene.bounds?.min && scene.bounds?.max) {
+    return { min: [...scene.bounds.min], max: [...scene.bounds.max] };
+  }
+  const xs = [];
+  const zs = [];
+  const add = (p, r = 0) => { xs.push(p[0] - r, p[0] + r); zs.push(p[1] - r, p[1] + r); };
+  for (const wall of walls) { add(wall.from, wall.thickness ?? 0); add(wall.to, wall.thickness ?? 0); }
+  for (const box of boxes) add(box.center, Math.hypot(box.size[0], box.size[1]) / 2);
+  if (scene.start?.position) add(scene.start.position, 0.5);
+  if (scene.goal?.position) add(scene.goal.position, 0.5);
+  if (xs.length === 0) return { min: [-5, -5], max: [5, 5] };
+  const margin = 1;
+  return {
+    min: [Math.min(...xs) - margin, Math.min(...zs) - margin],
+    max: [Math.max(...xs) + margin, Math.max(...zs) + margin],
+  };
+}
