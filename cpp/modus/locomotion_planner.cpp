@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <queue>
 #include <unordered_set>
 
+#include "modus/blend.hpp"
+#include "modus/floor_distance.hpp"
 #include "modus/random.hpp"
 
 namespace modus {
@@ -13,7 +16,8 @@ namespace {
 
 struct SearchNode {
   int graph_node;
-  GroundPose pose;
+  GroundPose pose;    // ground pose at the graph node's frame
+  GroundPose origin;  // where the segment that led here started
   double g;
   int parent;
   int edge;
@@ -33,6 +37,35 @@ uint64_t state_key(int node, const GroundPose& p, double cell, double heading_bi
          static_cast<uint64_t>(ih);
 }
 
+// A number for messages: "2.6", "0.25", "10".
+std::string short_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", v);
+  return text;
+}
+
+// Where the search may go: the scene's bounds, or without them the rectangle around the
+// start, the goal and every box, with room to walk around them; so that an unreachable goal
+// exhausts the search instead of running into the time limit.
+Scene with_search_bounds(const Scene& scene, const PlanRequest& req) {
+  Scene s = scene;
+  if (s.has_bounds) return s;
+  const double room = 2.0;
+  s.min_x = std::min(req.start.x, req.goal_x) - room;
+  s.max_x = std::max(req.start.x, req.goal_x) + room;
+  s.min_z = std::min(req.start.z, req.goal_z) - room;
+  s.max_z = std::max(req.start.z, req.goal_z) + room;
+  for (const Box& b : scene.boxes) {
+    const double r = b.bounding_radius() + room;
+    s.min_x = std::min(s.min_x, b.center_x - r);
+    s.max_x = std::max(s.max_x, b.center_x + r);
+    s.min_z = std::min(s.min_z, b.center_z - r);
+    s.max_z = std::max(s.max_z, b.center_z + r);
+  }
+  s.has_bounds = true;
+  return s;
+}
+
 double distance(double x0, double z0, double x1, double z1) { return planar_length(x1 - x0, z1 - z0); }
 
 }  // namespace
@@ -42,11 +75,14 @@ int start_node_for_seed(const MotionGraph& graph, uint64_t seed) {
   return rng.below(static_cast<int>(graph.nodes.size()));
 }
 
-bool track_collides(const SegmentTrack& t, const GroundPose& origin_pose, const Scene& scene, double margin) {
+bool track_collides(const SegmentTrack& t, const GroundPose& origin_pose, const Scene& scene, double margin,
+                    const Vec3& entry_shift, int blend_frames) {
   const GroundFrame origin(origin_pose);
   const size_t per_frame = t.radii.size();
   for (size_t s = 0; s < t.sample_frames.size(); ++s) {
-    const Vec3 c = origin.apply(t.sample_centers[s]);
+    const double w = blend_frames > 0 ? transition_fade(static_cast<double>(t.sample_frames[s]) / blend_frames) : 0.0;
+    const Vec3 shift = w * entry_shift;
+    const Vec3 c = origin.apply(t.sample_centers[s] + shift);
     for (const Box& box : scene.boxes) {
       // Only boxes whose footprint comes within the sample's bounding circle need the point tests.
       const double reach = t.sample_radii[s] + margin;
@@ -54,14 +90,15 @@ bool track_collides(const SegmentTrack& t, const GroundPose& origin_pose, const 
       if (box.footprint_distance(c.x(), c.z()) > reach) continue;
       for (size_t i = 0; i < per_frame; ++i) {
         const double r = t.radii[i] + margin;
-        if (box.squared_distance(origin.apply(t.points[s * per_frame + i])) < r * r) return true;
+        if (box.squared_distance(origin.apply(t.points[s * per_frame + i] + shift)) < r * r) return true;
       }
     }
   }
   return false;
 }
 
-PlanResult plan_locomotion(const MotionGraph& graph, const Scene& scene, const PlanRequest& req) {
+PlanResult plan_locomotion(const MotionGraph& graph, const Scene& given_scene, const PlanRequest& req) {
+  const Scene scene = with_search_bounds(given_scene, req);
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   auto elapsed_ms = [&] { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
@@ -73,7 +110,7 @@ PlanResult plan_locomotion(const MotionGraph& graph, const Scene& scene, const P
   for (const Box& b : scene.boxes) {
     if (b.squared_distance(goal_point) < 0.15 * 0.15) {
       result.reason =
-          "the goal (" + std::to_string(req.goal_x) + ", " + std::to_string(req.goal_z) + ") is inside " + b.name;
+          "the goal (" + short_number(req.goal_x) + ", " + short_number(req.goal_z) + ") is inside " + b.name;
       return result;
     }
     if (b.squared_distance({req.start.x, 0.9, req.start.z}) < 0.1 * 0.1) {
@@ -90,16 +127,21 @@ PlanResult plan_locomotion(const MotionGraph& graph, const Scene& scene, const P
   std::priority_queue<Open, std::vector<Open>, std::greater<Open>> open;
   std::unordered_set<uint64_t> closed;
   const double heading_bin = deg_to_rad(req.closed_heading_deg);
-  auto heuristic = [&](const GroundPose& p) {
-    return std::max(0.0, distance(p.x, p.z, req.goal_x, req.goal_z) - req.goal_radius);
-  };
-  tree.push_back({result.start_node, req.start, 0.0, -1, -1});
+  // Walking distance around the boxes; infinite where walls cut a place off from the goal.
+  const FloorDistance floor(scene, req.goal_x, req.goal_z, req.floor_cell_m, 0.05);
+  if (!floor.reachable(req.start.x, req.start.z)) {
+    result.reason = "the goal is unreachable: walls separate it from the start";
+    result.plan_ms = elapsed_ms();
+    return result;
+  }
+  auto heuristic = [&](const GroundPose& p) { return std::max(0.0, floor.at(p.x, p.z) - req.goal_radius); };
+  tree.push_back({result.start_node, req.start, req.start, 0.0, -1, -1});
   open.push({req.heuristic_weight * heuristic(req.start), 0});
   bool any_free_edge = false;
 
   while (!open.empty()) {
     if ((result.expansions & 31) == 0 && elapsed_ms() > req.time_limit_s * 1000.0) {
-      result.reason = "time limit of " + std::to_string(req.time_limit_s) + " s reached";
+      result.reason = "time limit of " + short_number(req.time_limit_s) + " s reached";
       break;
     }
     if (result.expansions >= req.max_expansions) {
@@ -113,53 +155,64 @@ PlanResult plan_locomotion(const MotionGraph& graph, const Scene& scene, const P
     const GroundFrame frame(node.pose);
     for (int e : graph.out_edges[node.graph_node]) {
       const GraphEdge& edge = graph.edges[e];
-      const SegmentTrack& track = graph.segments[edge.segment].track;
-      if (track_collides(track, node.pose, scene, req.collision_margin_m)) continue;
+      const Segment& segment = graph.segments[edge.segment];
+      const SegmentTrack& track = segment.track;
+      const GroundPose origin = frame.compose(edge.entry);
+      const GroundFrame placed(origin);
+      // The previous root, seen from the segment's first root: the body fades from there.
+      const Vec3 entry_shift(-edge.entry.x, 0.0, -edge.entry.z);
+      const int blend =
+          edge.is_transition() ? std::min(graph.params.blend_frames, segment.last_frame - segment.first_frame) : 0;
+      if (track_collides(track, origin, scene, req.collision_margin_m, entry_shift, blend)) continue;
       bool inside = true;
       for (int k : track.sample_frames) {
         double x, z;
-        frame.place(track.root[k].x, track.root[k].z, x, z);
+        placed.place(track.root[k].x, track.root[k].z, x, z);
         inside = inside && scene.inside_bounds(x, z, req.bounds_margin_m);
       }
       if (!inside) continue;
       any_free_edge = true;
-      // The goal test runs on every frame: the motion may end inside a segment.
+      // The goal test runs on every frame: the motion may end inside a segment, at its
+      // frame closest to the goal.
       int best_k = -1;
       double best_d = 1e300;
       for (int k = 1; k < static_cast<int>(track.root.size()); ++k) {
+        // Where synthesis will put the root: the transition's root offset fades over the blend.
+        const double w = blend > 0 ? transition_fade(static_cast<double>(k) / blend) : 0.0;
         double x, z;
-        frame.place(track.root[k].x, track.root[k].z, x, z);
+        placed.place(track.root[k].x + w * entry_shift.x(), track.root[k].z + w * entry_shift.z(), x, z);
         const double d = distance(x, z, req.goal_x, req.goal_z);
         if (d < best_d) best_d = d, best_k = k;
       }
       result.best_distance_m = std::min(result.best_distance_m, best_d);
+      const int full = static_cast<int>(track.root.size()) - 1;
       if (best_d <= req.goal_radius) {
-        // Keep walking while the goal gets closer, then stop.
-        tree.push_back({edge.to, node.pose, node.g, id, e});
         result.success = true;
         result.reason.clear();
-        for (int n = static_cast<int>(tree.size()) - 1; tree[n].parent >= 0; n = tree[n].parent)
+        result.steps.push_back({e, origin, best_k});
+        for (int n = id; tree[n].parent >= 0; n = tree[n].parent) {
+          const SearchNode& t = tree[n];
           result.steps.push_back(
-              {tree[n].edge, tree[tree[n].parent].pose,
-               n == static_cast<int>(tree.size()) - 1
-                   ? best_k
-                   : static_cast<int>(graph.segments[graph.edges[tree[n].edge].segment].track.root.size()) - 1});
+              {t.edge, t.origin, static_cast<int>(graph.segments[graph.edges[t.edge].segment].track.root.size()) - 1});
+        }
         std::reverse(result.steps.begin(), result.steps.end());
         result.tree_nodes = static_cast<long>(tree.size());
         result.plan_ms = elapsed_ms();
         return result;
       }
-      const GroundPose end = frame.compose(track.root.back());
+      const GroundPose end = placed.compose(track.root[full]);
       if (!closed.insert(state_key(edge.to, end, req.closed_cell_m, heading_bin)).second) continue;
+      const double h = heuristic(end);
+      if (!std::isfinite(h)) continue;
       const double g = node.g + track.length;
-      tree.push_back({edge.to, end, g, id, e});
-      open.push({g + req.heuristic_weight * heuristic(end), static_cast<int>(tree.size()) - 1});
+      tree.push_back({edge.to, end, origin, g, id, e});
+      open.push({g + req.heuristic_weight * h, static_cast<int>(tree.size()) - 1});
     }
   }
   if (result.reason.empty())
     result.reason = any_free_edge ? "the goal is unreachable: the search exhausted every collision-free motion "
                                     "(closest approach " +
-                                        std::to_string(result.best_distance_m) + " m)"
+                                        short_number(result.best_distance_m) + " m)"
                                   : "no collision-free motion leaves the start pose";
   result.tree_nodes = static_cast<long>(tree.size());
   result.plan_ms = elapsed_ms();

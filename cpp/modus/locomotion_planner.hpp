@@ -22,11 +22,12 @@ struct PlanRequest {
   double bounds_margin_m = 0.3;      // the root keeps this far inside the floor bounds
   double closed_cell_m = 0.1;        // duplicate states: same node, same cell, same heading bin
   double closed_heading_deg = 10.0;
+  double floor_cell_m = 0.1;  // grid of the walking-distance heuristic
 };
 
 struct PlanStep {
   int edge;           // graph edge taken
-  GroundPose origin;  // world ground pose of the segment's first frame
+  GroundPose origin;  // world ground pose of the segment's first frame (the edge's entry included)
   int frames;         // frames of the segment used after its first (the last step may stop early)
 };
 
@@ -47,6 +48,9 @@ int start_node_for_seed(const MotionGraph& graph, uint64_t seed);
 PlanResult plan_locomotion(const MotionGraph& graph, const Scene& scene, const PlanRequest& request);
 
 // True when the segment's body samples, placed at `origin`, come within the margin of a box.
-bool track_collides(const SegmentTrack& track, const GroundPose& origin, const Scene& scene, double margin);
+// `entry_shift` (segment frame) is where the previous root stands relative to the segment's
+// first root: synthesis fades the body from there over `blend_frames`, and so does the test.
+bool track_collides(const SegmentTrack& track, const GroundPose& origin, const Scene& scene, double margin,
+                    const Vec3& entry_shift = Vec3::Zero(), int blend_frames = 0);
 
 }  // namespace modus

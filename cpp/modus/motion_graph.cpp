@@ -169,7 +169,15 @@ MotionGraph build_motion_graph(const Database& db, const BodyModel& body, const 
       it = segment_of.emplace(e.segment_feature, static_cast<int>(g.segments.size()) - 1).first;
     }
     g.out_edges[node_of[e.from]].push_back(static_cast<int>(g.edges.size()));
-    g.edges.push_back({node_of[e.from], node_of[e.to], it->second, e.cost});
+    GroundPose entry;
+    if (e.cost > 0.0) {
+      // Both windows hold the joints of frames f-w..f+w in f's ground frame: the centre frame's stance ankle.
+      const int ankle = g.feet.heel[static_cast<int>(features[e.from].side)];
+      const size_t at = static_cast<size_t>(params.window_frames) * db.skeleton.size() + ankle;
+      const Vec3 shift = features[e.from].window[at] - features[e.segment_feature].window[at];
+      entry = {shift.x(), shift.z(), 0.0};
+    }
+    g.edges.push_back({node_of[e.from], node_of[e.to], it->second, e.cost, entry});
     if (e.cost > 0.0) {
       error_sum += e.cost;
       error_count++;

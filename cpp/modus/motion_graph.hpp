@@ -37,6 +37,10 @@ struct GraphEdge {
   int from, to;
   int segment;
   double transition_cost;  // 0 when the edge continues the node's own clip
+  // Where the segment's first ground pose lies in the from-node's ground frame. Zero for a
+  // clip's own continuation; for a transition, the small shift that puts the landing foot of
+  // the new segment where the old one planted it, so that the foot does not slide.
+  GroundPose entry;
   bool is_transition() const { return transition_cost > 0.0; }
 };
 

@@ -34,27 +34,56 @@ CollisionReport check_collisions(const Skeleton& s, const BodyModel& body, const
   return report;
 }
 
-QualityReport measure_quality(const Skeleton& s, const FootJoints& feet, const Motion& motion) {
+FootSlideMeter make_foot_slide_meter(const Skeleton& s, const FootJoints& feet,
+                                     const std::vector<const Motion*>& database, double tolerance_m) {
+  FootSlideMeter meter;
+  meter.feet = feet;
+  for (int side = 0; side < 2; ++side)
+    for (int k = 0; k < 2; ++k) meter.contact_height[side][k] = std::numeric_limits<double>::max();
+  for (const Motion* m : database) {
+    const std::vector<Vec3> p = joint_positions(s, *m);
+    for (int f = 0; f < m->frames(); ++f)
+      for (int side = 0; side < 2; ++side) {
+        const int joints[2] = {feet.heel[side], feet.toe[side]};
+        for (int k = 0; k < 2; ++k)
+          meter.contact_height[side][k] =
+              std::min(meter.contact_height[side][k], p[static_cast<size_t>(f) * m->joint_count + joints[k]].y());
+      }
+  }
+  for (int side = 0; side < 2; ++side)
+    for (int k = 0; k < 2; ++k) meter.contact_height[side][k] += tolerance_m;
+  return meter;
+}
+
+void tally_foot_slide(const Skeleton& s, const FootSlideMeter& meter, const Motion& motion, int first, int last,
+                      SlideTally& tally) {
+  tally.fps = motion.fps;
+  std::vector<Vec3> a(s.size()), b(s.size());
+  for (int f = first; f < last; ++f) {
+    forward_kinematics(s, motion.root_positions[f], motion.pose(f), a.data());
+    forward_kinematics(s, motion.root_positions[f + 1], motion.pose(f + 1), b.data());
+    for (int side = 0; side < 2; ++side) {
+      const int joints[2] = {meter.feet.heel[side], meter.feet.toe[side]};
+      for (int k = 0; k < 2; ++k) {
+        const Vec3& p = a[joints[k]];
+        const Vec3& q = b[joints[k]];
+        if (p.y() > meter.contact_height[side][k] || q.y() > meter.contact_height[side][k]) continue;
+        tally.distance_m += planar_length(q.x() - p.x(), q.z() - p.z());
+        tally.contact_steps++;
+      }
+    }
+  }
+}
+
+QualityReport measure_quality(const Skeleton& s, const FootSlideMeter& meter, const Motion& motion) {
   QualityReport q;
   const int n = motion.frames(), J = motion.joint_count;
   if (n < 2) return q;
+  SlideTally slide;
+  tally_foot_slide(s, meter, motion, 0, n - 1, slide);
+  q.foot_slide_mps = slide.mps();
   const std::vector<Vec3> p = joint_positions(s, motion);
   auto at = [&](int f, int j) -> const Vec3& { return p[static_cast<size_t>(f) * J + j]; };
-  double slide = 0.0;
-  int contact_frames = 0;
-  for (int side = 0; side < 2; ++side)
-    for (int joint : {feet.heel[side], feet.toe[side]}) {
-      double lowest = std::numeric_limits<double>::max();
-      for (int f = 0; f < n; ++f) lowest = std::min(lowest, at(f, joint).y());
-      for (int f = 0; f + 1 < n; ++f) {
-        // On the ground: low at both ends of the step.
-        if (at(f, joint).y() > lowest + 0.03 || at(f + 1, joint).y() > lowest + 0.03) continue;
-        const Vec3 d = at(f + 1, joint) - at(f, joint);
-        slide += planar_length(d.x(), d.z());
-        contact_frames++;
-      }
-    }
-  q.foot_slide_mps = contact_frames ? slide / contact_frames * motion.fps : 0.0;
   for (int f = 0; f + 1 < n; ++f) {
     q.max_root_step_m = std::max(q.max_root_step_m, (motion.root_positions[f + 1] - motion.root_positions[f]).norm());
     for (int j = 1; j < J; ++j) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "modus/blend.hpp"
+
 namespace modus {
 namespace {
 
@@ -19,9 +21,6 @@ struct Placement {
 
 // Root rotation with its heading taken out, so that pose offsets do not turn the path.
 Quat without_heading(const Quat& q) { return yaw_quat(-heading_of(q)) * q; }
-
-// Smooth fade from 1 (u = 0) to 0 (u = 1) with zero slope at both ends.
-double fade(double u) { return u >= 1.0 ? 0.0 : 1.0 - u * u * (3.0 - 2.0 * u); }
 
 }  // namespace
 
@@ -52,8 +51,10 @@ SynthesizedMotion synthesize_plan(const Database& db, const MotionGraph& graph, 
     const Motion& b = db.clips[seg.clip].motion;
     const Placement place(b, seg.first_frame, step.origin);
 
-    // Offsets that make the new segment start exactly where the previous one ended.
-    const double dy = a.root_positions[from.frame].y() - b.root_positions[seg.first_frame].y();
+    // Offsets that make the new segment start exactly where the previous one ended: the
+    // root (the edge's entry shifted the segment so that the planted foot stays put) and
+    // every joint's rotation.
+    const Vec3 root_offset = out.motion.root_positions.back() - place.position(b.root_positions[seg.first_frame]);
     std::vector<Quat> offset(J);
     offset[0] = without_heading(a.pose(from.frame)[0]) * without_heading(b.pose(seg.first_frame)[0]).inverse();
     for (int j = 1; j < J; ++j) offset[j] = a.pose(from.frame)[j] * b.pose(seg.first_frame)[j].inverse();
@@ -62,15 +63,14 @@ SynthesizedMotion synthesize_plan(const Database& db, const MotionGraph& graph, 
 
     for (int k = 1; k <= step.frames; ++k) {
       const int f = seg.first_frame + k;
-      const double w = edge.is_transition() ? fade(static_cast<double>(k) / blend) : 0.0;
+      const double w = edge.is_transition() ? transition_fade(static_cast<double>(k) / blend) : 0.0;
       const Quat* src = b.pose(f);
       for (int j = 1; j < J; ++j) pose[j] = w > 0.0 ? Quat::Identity().slerp(w, offset[j]) * src[j] : src[j];
       const double h = heading_of(src[0]);
       const Quat root_local =
           w > 0.0 ? Quat::Identity().slerp(w, offset[0]) * without_heading(src[0]) : without_heading(src[0]);
       pose[0] = place.rotation(yaw_quat(h) * root_local);
-      Vec3 p = place.position(b.root_positions[f]);
-      p.y() += w * dy;
+      const Vec3 p = place.position(b.root_positions[f]) + w * root_offset;
       out.motion.push_frame(p, pose.data());
       out.step_of_frame.push_back(static_cast<int>(s));
     }

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "modus/foot_lock.hpp"
+
 namespace modus {
 
 void PlanningSession::add_clip(const std::string& name, const std::string& label, const std::string& bvh_text,
@@ -21,6 +23,9 @@ double PlanningSession::build_graph(const GraphParams& params) {
   has_graph_ = false;
   body_ = make_body_model(db_.skeleton);
   graph_ = build_motion_graph(db_, body_, params);
+  std::vector<const Motion*> motions;
+  for (const Clip& c : db_.clips) motions.push_back(&c.motion);
+  meter_ = make_foot_slide_meter(db_.skeleton, graph_.feet, motions);
   has_graph_ = true;
   build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return build_ms_;
@@ -34,12 +39,20 @@ const PlanOutcome& PlanningSession::plan(PlanRequest request) {
   outcome_.result = plan_locomotion(graph_, scene_, request);
   if (!outcome_.result.success) return outcome_;
   outcome_.synthesized = synthesize_plan(db_, graph_, outcome_.result, scene_.start);
+  lock_feet(db_.skeleton, meter_, outcome_.synthesized.motion);
   const Motion& m = outcome_.synthesized.motion;
   for (int f = 0; f < m.frames(); ++f) outcome_.path.push_back(m.ground(f));
   outcome_.partial_motions = static_cast<int>(outcome_.result.steps.size());
   outcome_.modes = {"locomotion"};
   outcome_.collisions = check_collisions(db_.skeleton, body_, scene_, m);
-  outcome_.quality = measure_quality(db_.skeleton, graph_.feet, m);
+  outcome_.quality = measure_quality(db_.skeleton, meter_, m);
+  SlideTally source;
+  for (const PlanStep& step : outcome_.result.steps) {
+    const Segment& seg = graph_.segments[graph_.edges[step.edge].segment];
+    tally_foot_slide(db_.skeleton, meter_, db_.clips[seg.clip].motion, seg.first_frame, seg.first_frame + step.frames,
+                     source);
+  }
+  outcome_.source_foot_slide_mps = source.mps();
   const GroundPose& end = outcome_.path.back();
   outcome_.goal_error_m = planar_length(end.x - request.goal_x, end.z - request.goal_z);
   outcome_.duration_s = (m.frames() - 1) / m.fps;
@@ -47,9 +60,9 @@ const PlanOutcome& PlanningSession::plan(PlanRequest request) {
 }
 
 double PlanningSession::source_foot_slide_mps() const {
-  double sum = 0.0;
-  for (const Clip& c : db_.clips) sum += measure_quality(db_.skeleton, graph_.feet, c.motion).foot_slide_mps;
-  return db_.clips.empty() ? 0.0 : sum / static_cast<double>(db_.clips.size());
+  SlideTally tally;
+  for (const Clip& c : db_.clips) tally_foot_slide(db_.skeleton, meter_, c.motion, 0, c.motion.frames() - 1, tally);
+  return tally.mps();
 }
 
 }  // namespace modus

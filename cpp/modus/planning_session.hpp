@@ -24,6 +24,9 @@ struct PlanOutcome {
   CollisionReport collisions;
   QualityReport quality;
   double goal_error_m = 0.0;
+  // Foot sliding of the very source frames the plan is made of, unblended: the yardstick
+  // for quality.foot_slide_mps.
+  double source_foot_slide_mps = 0.0;
   double duration_s = 0.0;
 };
 
@@ -51,13 +54,15 @@ class PlanningSession {
   bool has_scene() const { return has_scene_; }
   const PlanOutcome& last_plan() const { return outcome_; }
   double graph_build_ms() const { return build_ms_; }
-  // Mean foot sliding of the source clips, the yardstick for planned motions.
+  // Foot sliding over every frame of the source clips.
   double source_foot_slide_mps() const;
+  const FootSlideMeter& foot_slide_meter() const { return meter_; }
 
  private:
   Database db_;
   MotionGraph graph_;
   BodyModel body_;
+  FootSlideMeter meter_;
   Scene scene_;
   PlanOutcome outcome_;
   bool has_graph_ = false, has_scene_ = false;

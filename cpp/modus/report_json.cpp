@@ -56,6 +56,7 @@ nlohmann::json plan_summary_json(const PlanningSession& session) {
     j["closest_approach_m"] = round_to(o.result.best_distance_m, 6);
   } else {
     j["foot_slide_mps"] = round_to(o.quality.foot_slide_mps, 6);
+    j["source_foot_slide_mps"] = round_to(o.source_foot_slide_mps, 6);
     j["max_joint_speed_mps"] = round_to(o.quality.max_joint_speed_mps, 6);
     if (o.collisions.frames_in_collision) {
       j["first_collision_frame"] = o.collisions.first_frame;

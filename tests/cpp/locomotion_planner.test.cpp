@@ -27,6 +27,10 @@ TEST_CASE("locomotion plans reach the goal without collisions in the shipped sce
     PlanningSession& s = test::default_session();
     s.set_scene(test::load_scene(name));
     int solved = 0;
+    double slide = 0.0, source_slide = 0.0, source_speed = 0.0;
+    for (const Clip& c : s.database().clips)
+      source_speed = std::max(
+          source_speed, measure_quality(s.database().skeleton, s.foot_slide_meter(), c.motion).max_joint_speed_mps);
     for (uint64_t seed = 1; seed <= 20; ++seed) {
       const PlanOutcome& o = s.plan(request_for(s.scene(), seed));
       INFO(name << " seed " << seed << ": " << o.result.reason);
@@ -35,10 +39,15 @@ TEST_CASE("locomotion plans reach the goal without collisions in the shipped sce
       CHECK(o.collisions.frames_in_collision == 0);
       CHECK(o.goal_error_m <= 0.25);
       CHECK(o.quality.max_root_step_m < 0.05);
+      CHECK(o.quality.max_joint_speed_mps < 1.25 * source_speed);  // no pops
+      slide += o.quality.foot_slide_mps;
+      source_slide += o.source_foot_slide_mps;
       for (const GroundPose& p : o.path) CHECK(s.scene().inside_bounds(p.x, p.z, 0.0));
     }
     INFO(name);
     CHECK(solved >= 19);
+    // No more foot sliding than the source frames the plans are made of.
+    CHECK(slide <= source_slide);
   }
 }
 
@@ -83,13 +92,28 @@ TEST_CASE("unreachable goals fail with a reason, within the limits") {
     }
   }
   s.set_scene(walled);
-  SECTION("exhausted or out of time, never a hang") {
+  SECTION("walls around the goal are seen before searching") {
     PlanRequest r = request_for(walled, 1);
     r.time_limit_s = 2.0;
     const PlanOutcome& o = s.plan(r);
     CHECK_FALSE(o.result.success);
+    CHECK_THAT(o.result.reason, Catch::Contains("walls separate it from the start"));
+    CHECK(o.result.expansions == 0);
+  }
+  SECTION("a gap too narrow for the body: the search gives up within its time limit") {
+    Scene gap = walled;
+    // The pen's last wall (x = 9.8, along z from 8.1 to 9.9) made shorter: a 0.25 m slit
+    // at its low end, open on the floor grid but too narrow for the body.
+    gap.boxes.back().half_x = 0.7;
+    gap.boxes.back().center_z = 9.0 + 0.2;
+    s.set_scene(gap);
+    PlanRequest r = request_for(gap, 1);
+    r.time_limit_s = 1.0;
+    const PlanOutcome& o = s.plan(r);
+    CHECK_FALSE(o.result.success);
     CHECK_FALSE(o.result.reason.empty());
-    CHECK(o.result.plan_ms < 2000 + 200);
+    CHECK(o.result.expansions > 0);  // the grid saw the slit, so the search ran
+    CHECK(o.result.plan_ms < 1000 + 100);
   }
   SECTION("goal inside a box") {
     PlanRequest r = request_for(walled, 1);
@@ -100,6 +124,7 @@ TEST_CASE("unreachable goals fail with a reason, within the limits") {
     CHECK_THAT(o.result.reason, Catch::Contains("inside boxes[0]"));
   }
   SECTION("expansion limit") {
+    s.set_scene(test::load_scene("obstacles"));
     PlanRequest r = request_for(walled, 1);
     r.max_expansions = 10;
     const PlanOutcome& o = s.plan(r);

@@ -89,8 +89,8 @@ TEST_CASE("random walks through the graph are continuous: no pops at transitions
   const MotionGraph& g = s.graph();
   double source_max_speed = 0.0;
   for (const Clip& c : s.database().clips)
-    source_max_speed =
-        std::max(source_max_speed, measure_quality(s.database().skeleton, g.feet, c.motion).max_joint_speed_mps);
+    source_max_speed = std::max(
+        source_max_speed, measure_quality(s.database().skeleton, s.foot_slide_meter(), c.motion).max_joint_speed_mps);
   for (uint64_t seed = 1; seed <= 10; ++seed) {
     Random rng(seed);
     PlanResult walk;
@@ -105,12 +105,13 @@ TEST_CASE("random walks through the graph are continuous: no pops at transitions
       if (!g.edges[e].is_transition()) e = out[rng.below(static_cast<int>(out.size()))];
       transitions += g.edges[e].is_transition();
       const SegmentTrack& t = g.segments[g.edges[e].segment].track;
-      walk.steps.push_back({e, at, static_cast<int>(t.root.size()) - 1});
-      at = at.compose(t.root.back());
+      const GroundPose origin = at.compose(g.edges[e].entry);
+      walk.steps.push_back({e, origin, static_cast<int>(t.root.size()) - 1});
+      at = origin.compose(t.root.back());
       node = g.edges[e].to;
     }
     const Motion m = synthesize_plan(s.database(), g, walk, GroundPose{}).motion;
-    const QualityReport q = measure_quality(s.database().skeleton, g.feet, m);
+    const QualityReport q = measure_quality(s.database().skeleton, s.foot_slide_meter(), m);
     INFO("seed " << seed << ", " << transitions << " transitions");
     CHECK(q.max_joint_speed_mps < 1.25 * source_max_speed);
     CHECK(q.max_root_step_m < 0.05);  // 3 m/s at 60 Hz
