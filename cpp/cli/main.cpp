@@ -11,6 +11,7 @@
 
 #include "arguments.hpp"
 #include "modus/bvh.hpp"
+#include "modus/graph_file.hpp"
 #include "modus/input_error.hpp"
 #include "modus/manifest_json.hpp"
 #include "modus/mannequin_glb.hpp"
@@ -31,8 +32,8 @@ using modus::cli::UsageError;
 namespace {
 
 const char* kUsage = R"(usage:
-  modus graph [--bvh FILE ...] [--manifest FILE] [--threshold M] [--json]
-  modus plan SCENE.json [--bvh FILE ...] [--manifest FILE] [--seed N] [--time-limit SECONDS]
+  modus graph [--bvh FILE ...] [--manifest FILE] [--threshold M] [--out GRAPH] [--json]
+  modus plan SCENE.json [--bvh FILE ...] [--manifest FILE] [--graph GRAPH] [--seed N] [--time-limit SECONDS]
              [--goal X,Z] [--bvh-out FILE] [--json]
   modus mannequin --out FILE.glb [--bvh FILE ...] [--manifest FILE]
   modus help
@@ -85,16 +86,35 @@ void load_database(modus::PlanningSession& session, const Arguments& args, bool 
     for (const std::string& w : session.database().warnings) std::cerr << "warning: " << w << "\n";
 }
 
+std::vector<uint8_t> read_bytes(const std::string& path) {
+  const std::string s = read_file(path);
+  return {s.begin(), s.end()};
+}
+
+// Builds the graph, or loads it with --graph FILE.
+void make_graph(modus::PlanningSession& session, const Arguments& args);
+
 modus::GraphParams graph_params(const Arguments& args) {
   modus::GraphParams p;
   p.transition_threshold_m = args.number("threshold", p.transition_threshold_m, 0.001, 1.0);
   return p;
 }
 
+void make_graph(modus::PlanningSession& session, const Arguments& args) {
+  if (args.has("graph"))
+    session.load_graph(read_bytes(args.value("graph", "")), args.value("graph", ""));
+  else
+    session.build_graph(graph_params(args));
+}
+
 int command_graph(const Arguments& args) {
   modus::PlanningSession session;
   load_database(session, args, false);
-  session.build_graph(graph_params(args));
+  make_graph(session, args);
+  if (args.has("out")) {
+    const auto bytes = modus::save_graph(session.graph(), session.database());
+    write_file(args.value("out", ""), std::string(bytes.begin(), bytes.end()));
+  }
   const nlohmann::json j = modus::graph_summary_json(session);
   if (args.has("json")) {
     std::cout << j.dump() << "\n";
@@ -113,7 +133,7 @@ int command_plan(const Arguments& args) {
   const modus::Scene scene = modus::parse_scene_json(read_file(scene_path), scene_path);
   modus::PlanningSession session;
   load_database(session, args, args.has("json"));
-  session.build_graph(graph_params(args));
+  make_graph(session, args);
   session.set_scene(scene);
 
   modus::PlanRequest request;
@@ -169,12 +189,12 @@ int command_mannequin(const Arguments& args) {
 int main(int argc, char** argv) {
   const std::string command = argc > 1 ? argv[1] : "help";
   try {
-    const std::vector<std::string> common = {"bvh", "manifest", "threshold"};
+    const std::vector<std::string> common = {"bvh", "manifest", "threshold", "graph"};
     auto with = [&](std::vector<std::string> extra) {
       extra.insert(extra.end(), common.begin(), common.end());
       return extra;
     };
-    if (command == "graph") return command_graph(Arguments(argc, argv, 2, with({}), {"json"}));
+    if (command == "graph") return command_graph(Arguments(argc, argv, 2, with({"out"}), {"json"}));
     if (command == "plan")
       return command_plan(Arguments(argc, argv, 2, with({"seed", "time-limit", "bvh-out", "goal"}), {"json"}));
     if (command == "mannequin") return command_mannequin(Arguments(argc, argv, 2, with({"out"}), {}));

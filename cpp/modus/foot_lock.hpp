@@ -10,8 +10,8 @@
 namespace modus {
 
 struct FootLockParams {
-  int release_frames = 8;          // frames over which a correction fades after the foot lifts
-  double max_correction_m = 0.05;  // a lock pulling further than this is let go (a pivoting foot)
+  int release_frames = 12;         // frames over which a correction fades after the foot lifts
+  double max_correction_m = 0.06;  // a lock pulling further than this is let go (a pivoting foot)
 };
 
 void lock_feet(const Skeleton& skeleton, const FootSlideMeter& meter, Motion& motion,

@@ -21,6 +21,7 @@ struct SearchNode {
   double g;
   int parent;
   int edge;
+  int variant;
 };
 
 struct Open {
@@ -135,7 +136,7 @@ PlanResult plan_locomotion(const MotionGraph& graph, const Scene& given_scene, c
     return result;
   }
   auto heuristic = [&](const GroundPose& p) { return std::max(0.0, floor.at(p.x, p.z) - req.goal_radius); };
-  tree.push_back({result.start_node, req.start, req.start, 0.0, -1, -1});
+  tree.push_back({result.start_node, req.start, req.start, 0.0, -1, -1, 0});
   open.push({req.heuristic_weight * heuristic(req.start), 0});
   bool any_free_edge = false;
 
@@ -156,57 +157,60 @@ PlanResult plan_locomotion(const MotionGraph& graph, const Scene& given_scene, c
     for (int e : graph.out_edges[node.graph_node]) {
       const GraphEdge& edge = graph.edges[e];
       const Segment& segment = graph.segments[edge.segment];
-      const SegmentTrack& track = segment.track;
-      const GroundPose origin = frame.compose(edge.entry);
-      const GroundFrame placed(origin);
-      // The previous root, seen from the segment's first root: the body fades from there.
-      const Vec3 entry_shift(-edge.entry.x, 0.0, -edge.entry.z);
-      const int blend =
-          edge.is_transition() ? std::min(graph.params.blend_frames, segment.last_frame - segment.first_frame) : 0;
-      if (track_collides(track, origin, scene, req.collision_margin_m, entry_shift, blend)) continue;
-      bool inside = true;
-      for (int k : track.sample_frames) {
-        double x, z;
-        placed.place(track.root[k].x, track.root[k].z, x, z);
-        inside = inside && scene.inside_bounds(x, z, req.bounds_margin_m);
-      }
-      if (!inside) continue;
-      any_free_edge = true;
-      // The goal test runs on every frame: the motion may end inside a segment, at its
-      // frame closest to the goal.
-      int best_k = -1;
-      double best_d = 1e300;
-      for (int k = 1; k < static_cast<int>(track.root.size()); ++k) {
-        // Where synthesis will put the root: the transition's root offset fades over the blend.
-        const double w = blend > 0 ? transition_fade(static_cast<double>(k) / blend) : 0.0;
-        double x, z;
-        placed.place(track.root[k].x + w * entry_shift.x(), track.root[k].z + w * entry_shift.z(), x, z);
-        const double d = distance(x, z, req.goal_x, req.goal_z);
-        if (d < best_d) best_d = d, best_k = k;
-      }
-      result.best_distance_m = std::min(result.best_distance_m, best_d);
-      const int full = static_cast<int>(track.root.size()) - 1;
-      if (best_d <= req.goal_radius) {
-        result.success = true;
-        result.reason.clear();
-        result.steps.push_back({e, origin, best_k});
-        for (int n = id; tree[n].parent >= 0; n = tree[n].parent) {
-          const SearchNode& t = tree[n];
-          result.steps.push_back(
-              {t.edge, t.origin, static_cast<int>(graph.segments[graph.edges[t.edge].segment].track.root.size()) - 1});
+      const int variants = req.use_deformations ? segment.variants() : 1;
+      for (int v = 0; v < variants; ++v) {
+        const SegmentTrack& track = segment.variant_track(v);
+        const GroundPose origin = frame.compose(edge.entry);
+        const GroundFrame placed(origin);
+        // The previous root, seen from the segment's first root: the body fades from there.
+        const Vec3 entry_shift(-edge.entry.x, 0.0, -edge.entry.z);
+        const int blend =
+            edge.is_transition() ? std::min(graph.params.blend_frames, segment.last_frame - segment.first_frame) : 0;
+        if (track_collides(track, origin, scene, req.collision_margin_m, entry_shift, blend)) continue;
+        bool inside = true;
+        for (int k : track.sample_frames) {
+          double x, z;
+          placed.place(track.root[k].x, track.root[k].z, x, z);
+          inside = inside && scene.inside_bounds(x, z, req.bounds_margin_m);
         }
-        std::reverse(result.steps.begin(), result.steps.end());
-        result.tree_nodes = static_cast<long>(tree.size());
-        result.plan_ms = elapsed_ms();
-        return result;
+        if (!inside) continue;
+        any_free_edge = true;
+        // The goal test runs on every frame: the motion may end inside a segment, at its
+        // frame closest to the goal.
+        int best_k = -1;
+        double best_d = 1e300;
+        for (int k = 1; k < static_cast<int>(track.root.size()); ++k) {
+          // Where synthesis will put the root: the transition's root offset fades over the blend.
+          const double w = blend > 0 ? transition_fade(static_cast<double>(k) / blend) : 0.0;
+          double x, z;
+          placed.place(track.root[k].x + w * entry_shift.x(), track.root[k].z + w * entry_shift.z(), x, z);
+          const double d = distance(x, z, req.goal_x, req.goal_z);
+          if (d < best_d) best_d = d, best_k = k;
+        }
+        result.best_distance_m = std::min(result.best_distance_m, best_d);
+        const int full = static_cast<int>(track.root.size()) - 1;
+        if (best_d <= req.goal_radius) {
+          result.success = true;
+          result.reason.clear();
+          result.steps.push_back({e, v, origin, best_k});
+          for (int n = id; tree[n].parent >= 0; n = tree[n].parent) {
+            const SearchNode& t = tree[n];
+            const Segment& seg = graph.segments[graph.edges[t.edge].segment];
+            result.steps.push_back({t.edge, t.variant, t.origin, seg.last_frame - seg.first_frame});
+          }
+          std::reverse(result.steps.begin(), result.steps.end());
+          result.tree_nodes = static_cast<long>(tree.size());
+          result.plan_ms = elapsed_ms();
+          return result;
+        }
+        const GroundPose end = placed.compose(track.root[full]);
+        if (!closed.insert(state_key(edge.to, end, req.closed_cell_m, heading_bin)).second) continue;
+        const double h = heuristic(end);
+        if (!std::isfinite(h)) continue;
+        const double g = node.g + track.length;
+        tree.push_back({edge.to, end, origin, g, id, e, v});
+        open.push({g + req.heuristic_weight * h, static_cast<int>(tree.size()) - 1});
       }
-      const GroundPose end = placed.compose(track.root[full]);
-      if (!closed.insert(state_key(edge.to, end, req.closed_cell_m, heading_bin)).second) continue;
-      const double h = heuristic(end);
-      if (!std::isfinite(h)) continue;
-      const double g = node.g + track.length;
-      tree.push_back({edge.to, end, origin, g, id, e});
-      open.push({g + req.heuristic_weight * h, static_cast<int>(tree.size()) - 1});
     }
   }
   if (result.reason.empty())

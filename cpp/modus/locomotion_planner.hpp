@@ -22,11 +22,13 @@ struct PlanRequest {
   double bounds_margin_m = 0.3;      // the root keeps this far inside the floor bounds
   double closed_cell_m = 0.1;        // duplicate states: same node, same cell, same heading bin
   double closed_heading_deg = 10.0;
-  double floor_cell_m = 0.1;  // grid of the walking-distance heuristic
+  double floor_cell_m = 0.1;     // grid of the walking-distance heuristic
+  bool use_deformations = true;  // expand the deformed variants of each segment (sigma_loc's alpha)
 };
 
 struct PlanStep {
   int edge;           // graph edge taken
+  int variant;        // of the edge's segment: 0 the original, k > 0 its deformation k - 1
   GroundPose origin;  // world ground pose of the segment's first frame (the edge's entry included)
   int frames;         // frames of the segment used after its first (the last step may stop early)
 };

@@ -4,6 +4,7 @@
 #include <functional>
 #include <map>
 
+#include "modus/deformation.hpp"
 #include "modus/input_error.hpp"
 
 namespace modus {
@@ -30,6 +31,26 @@ double mean_distance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   double sum = 0.0;
   for (size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]).norm();
   return sum / static_cast<double>(a.size());
+}
+
+// Deformed versions of a segment whose feet drift less than the quality threshold.
+void add_deformations(const Skeleton& s, const BodyModel& body, const FootJoints& feet, const Motion& clip,
+                      const GraphParams& params, Segment& seg, GraphStats& stats) {
+  const Motion original = deform_segment(clip, seg.first_frame, seg.last_frame, 0.0);
+  const int n = seg.last_frame - seg.first_frame;
+  for (double angle : params.deformation_angles_deg) {
+    const Motion deformed = deform_segment(clip, seg.first_frame, seg.last_frame, deg_to_rad(angle));
+    const double q = deformation_quality(s, feet, original, deformed);
+    if (q > params.deformation_quality_max_m2) {
+      stats.deformations_rejected++;
+      continue;
+    }
+    // Expressed in the original first frame's ground pose, where the planner places segments.
+    const GroundPose origin = original.ground(0);
+    seg.deformations.push_back({angle, q, make_segment_track(s, body, deformed, 0, n, params.sample_step, &origin)});
+    stats.deformation_quality_mean_m2 += q;
+    stats.deformations_kept++;
+  }
 }
 
 }  // namespace
@@ -165,7 +186,8 @@ MotionGraph build_motion_graph(const Database& db, const BodyModel& body, const 
       const Motion& m = db.clips[f.clip].motion;
       const int last = features[f.next].frame;
       g.segments.push_back(
-          {f.clip, f.frame, last, make_segment_track(db.skeleton, body, m, f.frame, last, params.sample_step)});
+          {f.clip, f.frame, last, make_segment_track(db.skeleton, body, m, f.frame, last, params.sample_step), {}});
+      add_deformations(db.skeleton, body, g.feet, m, params, g.segments.back(), g.stats);
       it = segment_of.emplace(e.segment_feature, static_cast<int>(g.segments.size()) - 1).first;
     }
     g.out_edges[node_of[e.from]].push_back(static_cast<int>(g.edges.size()));
@@ -185,6 +207,7 @@ MotionGraph build_motion_graph(const Database& db, const BodyModel& body, const 
     }
   }
   g.stats.transition_error_mean_m = error_count ? error_sum / error_count : 0.0;
+  if (g.stats.deformations_kept) g.stats.deformation_quality_mean_m2 /= g.stats.deformations_kept;
   return g;
 }
 

@@ -18,6 +18,10 @@ struct GraphParams {
   int window_frames = 2;                 // pose distance compares frames f-w..f+w
   int blend_frames = 12;                 // frames over which a transition's pose offset fades out
   int sample_step = 3;                   // body samples every this many frames for collision tests
+  // Deformations of every segment (paper §3.1), degrees; one is kept when its foot-slide
+  // quality (deformation_quality) stays under the threshold.
+  std::vector<double> deformation_angles_deg = {-0.2, -0.1, 0.1, 0.2};
+  double deformation_quality_max_m2 = 4e-4;  // conservative: 2 cm RMS drift of heels and toes
   PlantParams plants;
 };
 
@@ -27,10 +31,22 @@ struct GraphNode {
   Side side;
 };
 
+struct SegmentDeformation {
+  double angle_deg;
+  double quality_m2;  // deformation_quality against the original frames
+  SegmentTrack track;
+};
+
 struct Segment {
   int clip;
-  int first_frame, last_frame;  // inclusive; first is a node's frame, last the next node's
-  SegmentTrack track;
+  int first_frame, last_frame;                   // inclusive; first is a node's frame, last the next node's
+  SegmentTrack track;                            // the original frames
+  std::vector<SegmentDeformation> deformations;  // the kept ones
+
+  int variants() const { return 1 + static_cast<int>(deformations.size()); }
+  // Variant 0 is the original, k > 0 the deformation k - 1.
+  const SegmentTrack& variant_track(int k) const { return k == 0 ? track : deformations[k - 1].track; }
+  double variant_angle_deg(int k) const { return k == 0 ? 0.0 : deformations[k - 1].angle_deg; }
 };
 
 struct GraphEdge {
@@ -49,6 +65,8 @@ struct GraphStats {
   int transition_candidates = 0;                                       // same-foot pairs compared
   int transitions_kept = 0;                                            // under the threshold, before pruning
   double transition_error_mean_m = 0.0, transition_error_max_m = 0.0;  // of kept transitions after pruning
+  int deformations_kept = 0, deformations_rejected = 0;
+  double deformation_quality_mean_m2 = 0.0;  // of the kept deformations
 };
 
 struct MotionGraph {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "modus/blend.hpp"
+#include "modus/deformation.hpp"
 
 namespace modus {
 namespace {
@@ -10,11 +11,9 @@ namespace {
 // Places frame f of clip motion m so that the clip's ground pose at `anchor` lands on `world`.
 struct Placement {
   GroundPose delta;  // world pose of the clip's origin
-  Placement(const Motion& m, int anchor, const GroundPose& world) {
-    // delta composed with the anchor's pose gives `world`: delta = world * anchor^-1.
-    const GroundPose a = m.ground(anchor);
-    delta = world.compose(a.relative(GroundPose{}));
-  }
+  Placement(const Motion& m, int anchor, const GroundPose& world) : Placement(m.ground(anchor), world) {}
+  // delta composed with the anchor's pose gives `world`: delta = world * anchor^-1.
+  Placement(const GroundPose& anchor, const GroundPose& world) : delta(world.compose(anchor.relative(GroundPose{}))) {}
   Vec3 position(const Vec3& p) const { return delta.apply(p); }
   Quat rotation(const Quat& q) const { return yaw_quat(delta.heading) * q; }
 };
@@ -48,21 +47,24 @@ SynthesizedMotion synthesize_plan(const Database& db, const MotionGraph& graph, 
     const Segment& seg = graph.segments[edge.segment];
     const GraphNode& from = graph.nodes[edge.from];
     const Motion& a = db.clips[from.clip].motion;
-    const Motion& b = db.clips[seg.clip].motion;
-    const Placement place(b, seg.first_frame, step.origin);
+    // The segment's frames (deformed when the plan took a deformed variant), from index 0.
+    const Motion b = deform_segment(db.clips[seg.clip].motion, seg.first_frame, seg.last_frame,
+                                    deg_to_rad(seg.variant_angle_deg(step.variant)));
+    // Placed by the original first frame, as the planner placed it.
+    const Placement place(db.clips[seg.clip].motion.ground(seg.first_frame), step.origin);
 
     // Offsets that make the new segment start exactly where the previous one ended: the
     // root (the edge's entry shifted the segment so that the planted foot stays put) and
     // every joint's rotation.
-    const Vec3 root_offset = out.motion.root_positions.back() - place.position(b.root_positions[seg.first_frame]);
+    const Vec3 root_offset = out.motion.root_positions.back() - place.position(b.root_positions[0]);
     std::vector<Quat> offset(J);
-    offset[0] = without_heading(a.pose(from.frame)[0]) * without_heading(b.pose(seg.first_frame)[0]).inverse();
-    for (int j = 1; j < J; ++j) offset[j] = a.pose(from.frame)[j] * b.pose(seg.first_frame)[j].inverse();
+    offset[0] = without_heading(a.pose(from.frame)[0]) * without_heading(b.pose(0)[0]).inverse();
+    for (int j = 1; j < J; ++j) offset[j] = a.pose(from.frame)[j] * b.pose(0)[j].inverse();
     const int length = seg.last_frame - seg.first_frame;
     const int blend = std::max(1, std::min(graph.params.blend_frames, length));
 
     for (int k = 1; k <= step.frames; ++k) {
-      const int f = seg.first_frame + k;
+      const int f = k;
       const double w = edge.is_transition() ? transition_fade(static_cast<double>(k) / blend) : 0.0;
       const Quat* src = b.pose(f);
       for (int j = 1; j < J; ++j) pose[j] = w > 0.0 ? Quat::Identity().slerp(w, offset[j]) * src[j] : src[j];

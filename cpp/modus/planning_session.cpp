@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "modus/foot_lock.hpp"
+#include "modus/graph_file.hpp"
 
 namespace modus {
 
@@ -19,10 +20,19 @@ void PlanningSession::clear_clips() {
 }
 
 double PlanningSession::build_graph(const GraphParams& params) {
+  return install_graph([&] { return build_motion_graph(db_, body_, params); });
+}
+
+double PlanningSession::load_graph(const std::vector<uint8_t>& bytes, const std::string& source) {
+  return install_graph([&] { return modus::load_graph(bytes, source, db_, body_); });
+}
+
+template <class MakeGraph>
+double PlanningSession::install_graph(MakeGraph make) {
   const auto t0 = std::chrono::steady_clock::now();
   has_graph_ = false;
   body_ = make_body_model(db_.skeleton);
-  graph_ = build_motion_graph(db_, body_, params);
+  graph_ = make();
   std::vector<const Motion*> motions;
   for (const Clip& c : db_.clips) motions.push_back(&c.motion);
   meter_ = make_foot_slide_meter(db_.skeleton, graph_.feet, motions);

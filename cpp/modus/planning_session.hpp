@@ -37,6 +37,8 @@ class PlanningSession {
   void clear_clips();
   // Builds the graph of the clips added so far; returns the build time in milliseconds.
   double build_graph(const GraphParams& params = {});
+  // Loads a graph saved with save_graph for the clips added so far (throws InputError).
+  double load_graph(const std::vector<uint8_t>& bytes, const std::string& source);
   void set_scene(const Scene& scene) {
     scene_ = scene;
     has_scene_ = true;
@@ -59,6 +61,9 @@ class PlanningSession {
   const FootSlideMeter& foot_slide_meter() const { return meter_; }
 
  private:
+  template <class MakeGraph>
+  double install_graph(MakeGraph make);
+
   Database db_;
   MotionGraph graph_;
   BodyModel body_;

@@ -1,5 +1,6 @@
 #include "modus/report_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace modus {
@@ -9,13 +10,40 @@ double round_to(double value, int decimals) {
   return std::round(value * scale) / scale;
 }
 
+namespace {
+
+// The range of heading change one segment can make: over the original segments, and over
+// every variant with the deformations.
+nlohmann::json turning_range(const MotionGraph& g) {
+  double lo = 1e9, hi = -1e9, dlo = 1e9, dhi = -1e9;
+  for (const Segment& s : g.segments)
+    for (int v = 0; v < s.variants(); ++v) {
+      const double turn = rad_to_deg(s.variant_track(v).root.back().heading);
+      if (v == 0) lo = std::min(lo, turn), hi = std::max(hi, turn);
+      dlo = std::min(dlo, turn), dhi = std::max(dhi, turn);
+    }
+  return {{"original", {round_to(lo, 3), round_to(hi, 3)}}, {"deformed", {round_to(dlo, 3), round_to(dhi, 3)}}};
+}
+
+}  // namespace
+
 nlohmann::json graph_summary_json(const PlanningSession& session) {
   const Database& db = session.database();
   const MotionGraph& g = session.graph();
   nlohmann::json clips = nlohmann::json::array();
   for (const Clip& c : db.clips) clips.push_back({{"name", c.name}, {"label", c.label}, {"frames", c.motion.frames()}});
-  int transitions = 0;
-  for (const GraphEdge& e : g.edges) transitions += e.is_transition();
+  int transitions = 0, edges_deformed = 0, nodes_deformed = 0;
+  for (const GraphEdge& e : g.edges) {
+    transitions += e.is_transition();
+    edges_deformed += g.segments[e.segment].variants();
+  }
+  // A node with its segment's deformations counts once per variant, as the paper's 125 nodes became 625.
+  for (const GraphNode& n : g.nodes) {
+    int variants = 1;
+    for (const Segment& s : g.segments)
+      if (s.clip == n.clip && s.first_frame == n.frame) variants = s.variants();
+    nodes_deformed += variants;
+  }
   return {
       {"clips", static_cast<int>(db.clips.size())},
       {"clip_list", clips},
@@ -27,6 +55,13 @@ nlohmann::json graph_summary_json(const PlanningSession& session) {
       {"transition_edges", transitions},
       {"segments", static_cast<int>(g.segments.size())},
       {"foot_landings", g.stats.feature_count},
+      {"nodes_deformed", nodes_deformed},
+      {"edges_deformed", edges_deformed},
+      {"deformation_angles_deg", g.params.deformation_angles_deg},
+      {"deformation_quality_max_m2", g.params.deformation_quality_max_m2},
+      {"deformations_rejected", g.stats.deformations_rejected},
+      {"foot_slide_m", round_to(std::sqrt(g.stats.deformation_quality_mean_m2), 6)},
+      {"turning_range_deg", turning_range(g)},
       {"transition_threshold_m", g.params.transition_threshold_m},
       {"transition_error_mean_m", round_to(g.stats.transition_error_mean_m, 6)},
       {"transition_error_max_m", round_to(g.stats.transition_error_max_m, 6)},
@@ -42,6 +77,8 @@ nlohmann::json plan_summary_json(const PlanningSession& session) {
       {"success", o.result.success},
       {"modes", o.modes},
       {"partial_motions", o.partial_motions},
+      {"deformed_steps", static_cast<int>(std::count_if(o.result.steps.begin(), o.result.steps.end(),
+                                                        [](const PlanStep& s) { return s.variant > 0; }))},
       {"frames", o.synthesized.motion.frames()},
       {"duration_s", round_to(o.duration_s, 6)},
       {"plan_ms", round_to(o.result.plan_ms, 2)},

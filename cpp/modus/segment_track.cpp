@@ -5,9 +5,9 @@
 namespace modus {
 
 SegmentTrack make_segment_track(const Skeleton& skeleton, const BodyModel& body, const Motion& motion, int first_frame,
-                                int last_frame, int sample_step) {
+                                int last_frame, int sample_step, const GroundPose* origin_override) {
   SegmentTrack t;
-  const GroundPose origin = motion.ground(first_frame);
+  const GroundPose origin = origin_override ? *origin_override : motion.ground(first_frame);
   const GroundFrame origin_frame(origin);
   for (int f = first_frame; f <= last_frame; ++f) t.root.push_back(origin.relative(motion.ground(f)));
   for (size_t i = 1; i < t.root.size(); ++i)

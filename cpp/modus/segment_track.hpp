@@ -21,7 +21,8 @@ struct SegmentTrack {
 };
 
 // Body points: every joint a capsule touches and every capsule's midpoint, with the capsule's radius.
+// `origin` is the ground pose the track is expressed in: by default the first frame's.
 SegmentTrack make_segment_track(const Skeleton& skeleton, const BodyModel& body, const Motion& motion, int first_frame,
-                                int last_frame, int sample_step);
+                                int last_frame, int sample_step, const GroundPose* origin = nullptr);
 
 }  // namespace modus

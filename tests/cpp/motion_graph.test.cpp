@@ -104,10 +104,11 @@ TEST_CASE("random walks through the graph are continuous: no pops at transitions
       int e = out[rng.below(static_cast<int>(out.size()))];
       if (!g.edges[e].is_transition()) e = out[rng.below(static_cast<int>(out.size()))];
       transitions += g.edges[e].is_transition();
-      const SegmentTrack& t = g.segments[g.edges[e].segment].track;
       const GroundPose origin = at.compose(g.edges[e].entry);
-      walk.steps.push_back({e, origin, static_cast<int>(t.root.size()) - 1});
-      at = origin.compose(t.root.back());
+      const int variant = rng.below(g.segments[g.edges[e].segment].variants());
+      const SegmentTrack& vt = g.segments[g.edges[e].segment].variant_track(variant);
+      walk.steps.push_back({e, variant, origin, static_cast<int>(vt.root.size()) - 1});
+      at = origin.compose(vt.root.back());
       node = g.edges[e].to;
     }
     const Motion m = synthesize_plan(s.database(), g, walk, GroundPose{}).motion;
