@@ -24,10 +24,14 @@ struct SearchNode {
   int variant;
 };
 
+// Frontier entry. f is kept in whole micrometres: costs that differ only by rounding (a
+// deformed step is as long as the original) are then equal on every platform, and the tie
+// goes to the older node, so native and WebAssembly searches expand the same nodes.
 struct Open {
-  double f;
+  int64_t f_um;
   int id;
-  bool operator>(const Open& o) const { return f != o.f ? f > o.f : id > o.id; }
+  Open(double f, int node) : f_um(std::llround(f * 1e6)), id(node) {}
+  bool operator>(const Open& o) const { return f_um != o.f_um ? f_um > o.f_um : id > o.id; }
 };
 
 uint64_t state_key(int node, const GroundPose& p, double cell, double heading_bin) {

@@ -46,7 +46,7 @@ test('plans match native for both shipped scenes and several seeds', async () =>
     const sceneJson = readFileSync(file, 'utf8');
     assert.equal(planner.setScene(sceneJson), '');
     const goal = JSON.parse(sceneJson).goal.position;
-    for (const seed of [1, 2, 7]) {
+    for (let seed = 1; seed <= 12; seed++) {
       const wasm = JSON.parse(planner.plan(goal[0], goal[1], seed, 30));
       const nat = JSON.parse(execFileSync(native, ['plan', file, '--json', '--seed', String(seed), '--time-limit', '30'], { encoding: 'utf8' }));
       assert.equal(wasm.success, true, `${scene} seed ${seed}: ${wasm.reason}`);
