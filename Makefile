@@ -38,11 +38,13 @@ wasm: deps
 	  -DCMAKE_CROSSCOMPILING_EMULATOR="/usr/bin/node;--no-experimental-fetch" > $(WASM).configure.log 2>&1 || { cat $(WASM).configure.log; exit 1; }
 	@cmake --build $(WASM) -j$(JOBS)
 
-# What the page fetches at run time: the database manifest, its clips and the scenes.
-web-assets: data
+# What the page fetches at run time: the database manifest, its clips, its prebuilt motion
+# graph (so that the page starts without rebuilding it) and the scenes.
+web-assets: data native
 	@mkdir -p $(WEB_PUBLIC)/mocap $(WEB_PUBLIC)/scenes
 	@cp assets/mocap/cmu69.json $(WEB_PUBLIC)/mocap/manifest.json
 	@cp data/mocap/cmu69/*.bvh $(WEB_PUBLIC)/mocap/
+	@$(NATIVE)/modus graph --out $(WEB_PUBLIC)/mocap/graph.bin > /dev/null
 	@cp $(SCENES) $(WEB_PUBLIC)/scenes/
 	@node -e 'const fs=require("fs");fs.writeFileSync("$(WEB_PUBLIC)/scenes/index.json",JSON.stringify(process.argv.slice(1)))' \
 	  $(basename $(notdir $(SCENES)))

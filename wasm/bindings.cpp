@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "modus/graph_plots.hpp"
 #include "modus/input_error.hpp"
 #include "modus/mannequin_glb.hpp"
 #include "modus/planning_session.hpp"
@@ -41,6 +42,23 @@ class Planner {
     } catch (const std::exception& e) {
       return error_json(e.what());
     }
+  }
+  // A graph file made by `modus graph --out` for the clips added so far: no rebuilding.
+  std::string loadGraph(const std::string& bytes) {
+    try {
+      session_.load_graph(std::vector<uint8_t>(bytes.begin(), bytes.end()), "graph file");
+      body_glb_.clear();
+      return modus::graph_summary_json(session_).dump();
+    } catch (const std::exception& e) {
+      return error_json(e.what());
+    }
+  }
+  // {"deformation_fan", "foot_drift", "graph"}: SVG pictures of the graph.
+  std::string graphPlots() const {
+    if (!session_.has_graph()) return error_json("no motion graph yet");
+    const modus::GraphPlots p = modus::make_graph_plots(session_.database(), session_.graph());
+    return nlohmann::json{{"deformation_fan", p.deformation_fan}, {"foot_drift", p.foot_drift}, {"graph", p.graph}}
+        .dump();
   }
   std::string setScene(const std::string& json) {
     try {
@@ -79,7 +97,8 @@ class Planner {
   std::string skeletonJson() const {
     nlohmann::json joints = nlohmann::json::array();
     for (const modus::Joint& j : session_.database().skeleton.joints)
-      joints.push_back({{"name", j.name}, {"parent", j.parent}, {"offset", {j.offset.x(), j.offset.y(), j.offset.z()}}});
+      joints.push_back(
+          {{"name", j.name}, {"parent", j.parent}, {"offset", {j.offset.x(), j.offset.y(), j.offset.z()}}});
     return nlohmann::json{{"joints", joints}}.dump();
   }
   double motionFps() const { return session_.database().fps; }
@@ -107,6 +126,8 @@ EMSCRIPTEN_BINDINGS(modus) {
       .function("addClip", &Planner::addClip)
       .function("clearClips", &Planner::clearClips)
       .function("buildGraph", &Planner::buildGraph)
+      .function("loadGraph", &Planner::loadGraph)
+      .function("graphPlots", &Planner::graphPlots)
       .function("setScene", &Planner::setScene)
       .function("plan", &Planner::plan)
       .function("skeletonJson", &Planner::skeletonJson)

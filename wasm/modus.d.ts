@@ -43,6 +43,11 @@ export declare class Planner {
   clearClips(): void;
   /** Builds the motion graph from the clips added so far; returns GraphSummary JSON or {"error"}. */
   buildGraph(): string;
+  /** Loads a graph file made by `modus graph --out` for the clips added so far (bytes of the
+   *  file); returns GraphSummary JSON or {"error"} (wrong version, other motion data, corrupt). */
+  loadGraph(bytes: Uint8Array | ArrayBuffer): string;
+  /** {"deformation_fan", "foot_drift", "graph"}: SVG documents (text) picturing the graph, or {"error"}. */
+  graphPlots(): string;
   /** Sets the scene (JSON text, format in README). Returns "" or an error naming the field. */
   setScene(sceneJson: string): string;
   /** Plans from the scene's start to (goalX, goalZ) (metres). Returns PlanSummary JSON. */

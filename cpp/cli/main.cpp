@@ -12,6 +12,7 @@
 #include "arguments.hpp"
 #include "modus/bvh.hpp"
 #include "modus/graph_file.hpp"
+#include "modus/graph_plots.hpp"
 #include "modus/input_error.hpp"
 #include "modus/manifest_json.hpp"
 #include "modus/mannequin_glb.hpp"
@@ -32,7 +33,7 @@ using modus::cli::UsageError;
 namespace {
 
 const char* kUsage = R"(usage:
-  modus graph [--bvh FILE ...] [--manifest FILE] [--threshold M] [--out GRAPH] [--json]
+  modus graph [--bvh FILE ...] [--manifest FILE] [--threshold M] [--out GRAPH] [--plot DIR] [--json]
   modus plan SCENE.json [--bvh FILE ...] [--manifest FILE] [--graph GRAPH] [--seed N] [--time-limit SECONDS]
              [--goal X,Z] [--bvh-out FILE] [--json]
   modus mannequin --out FILE.glb [--bvh FILE ...] [--manifest FILE]
@@ -115,6 +116,16 @@ int command_graph(const Arguments& args) {
     const auto bytes = modus::save_graph(session.graph(), session.database());
     write_file(args.value("out", ""), std::string(bytes.begin(), bytes.end()));
   }
+  if (args.has("plot")) {
+    const fs::path dir = args.value("plot", "");
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw InputError(dir.string(), 0, "cannot create the folder (" + ec.message() + ")");
+    const modus::GraphPlots plots = modus::make_graph_plots(session.database(), session.graph());
+    write_file((dir / "deformation_fan.svg").string(), plots.deformation_fan);
+    write_file((dir / "foot_drift.svg").string(), plots.foot_drift);
+    write_file((dir / "graph.svg").string(), plots.graph);
+  }
   const nlohmann::json j = modus::graph_summary_json(session);
   if (args.has("json")) {
     std::cout << j.dump() << "\n";
@@ -194,7 +205,7 @@ int main(int argc, char** argv) {
       extra.insert(extra.end(), common.begin(), common.end());
       return extra;
     };
-    if (command == "graph") return command_graph(Arguments(argc, argv, 2, with({"out"}), {"json"}));
+    if (command == "graph") return command_graph(Arguments(argc, argv, 2, with({"out", "plot"}), {"json"}));
     if (command == "plan")
       return command_plan(Arguments(argc, argv, 2, with({"seed", "time-limit", "bvh-out", "goal"}), {"json"}));
     if (command == "mannequin") return command_mannequin(Arguments(argc, argv, 2, with({"out"}), {}));

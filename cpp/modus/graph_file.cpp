@@ -1,5 +1,6 @@
 #include "modus/graph_file.hpp"
 
+#include <cmath>
 #include <cstring>
 
 #include "modus/deformation.hpp"
@@ -55,11 +56,17 @@ uint64_t database_fingerprint(const Database& db) {
     const auto* p = static_cast<const uint8_t*>(data);
     for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ULL;
   };
+  // Values rounded to 1e-9 first: the same data converted by another libm (WebAssembly's)
+  // may differ in the last bit of a rotation, and must still match.
+  auto mix_value = [&](double v) {
+    const long long q = std::llround(v * 1e9);
+    mix(&q, sizeof q);
+  };
   for (const Clip& c : db.clips) {
     const int frames = c.motion.frames();
     mix(&frames, sizeof frames);
-    mix(c.motion.root_positions.data(), c.motion.root_positions.size() * sizeof(Vec3));
-    mix(c.motion.rotations.data(), c.motion.rotations.size() * sizeof(Quat));
+    for (const Vec3& p : c.motion.root_positions) mix_value(p.x()), mix_value(p.y()), mix_value(p.z());
+    for (const Quat& q : c.motion.rotations) mix_value(q.x()), mix_value(q.y()), mix_value(q.z()), mix_value(q.w());
   }
   return h;
 }

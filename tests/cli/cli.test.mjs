@@ -134,3 +134,39 @@ test('mannequin writes a GLB', () => {
   assert.equal(r.code, 0, r.err);
   assert.equal(readFileSync(out).subarray(0, 4).toString(), 'glTF');
 });
+
+test('graph --out writes a graph file that plan --graph uses, and refuses for other data', () => {
+  const file = path.join(tmp, 'g.bin');
+  let r = run('graph', '--json', '--out', file);
+  assert.equal(r.code, 0, r.err);
+  const built = run('plan', scene('corridor'), '--json', '--seed', '3').json();
+  const loaded = run('plan', scene('corridor'), '--json', '--seed', '3', '--graph', file).json();
+  delete built.plan_ms;
+  delete loaded.plan_ms;
+  assert.deepEqual(loaded, built);
+  r = run('plan', scene('corridor'), '--graph', file, '--bvh', path.join(root, 'data/mocap/cmu69/69_01.bvh'));
+  assert.equal(r.code, 2);
+  assert.match(r.err, /g\.bin: the graph was built from other motion data/);
+  r = run('plan', scene('corridor'), '--graph', writeTemp('junk.bin', 'not a graph'));
+  assert.equal(r.code, 2);
+  assert.match(r.err, /junk\.bin: not a Modus graph file/);
+});
+
+test('graph --json reports deformations, and --plot draws the pictures', () => {
+  const dir = path.join(tmp, 'plots');
+  const r = run('graph', '--json', '--plot', dir);
+  assert.equal(r.code, 0, r.err);
+  const g = r.json();
+  for (const key of ['nodes_deformed', 'edges_deformed', 'transition_threshold_m', 'deformation_angles_deg', 'deformations_rejected',
+    'transition_error_mean_m', 'transition_error_max_m', 'foot_slide_m', 'turning_range_deg', 'build_ms'])
+    assert.ok(key in g, key);
+  assert.deepEqual(g.deformation_angles_deg, [-0.2, -0.1, 0.1, 0.2]);
+  assert.ok(g.transition_error_max_m < 0.06);
+  assert.ok(g.edges_deformed > 4 * g.edges);
+  assert.ok(g.turning_range_deg.deformed[1] > g.turning_range_deg.original[1]);
+  for (const name of ['deformation_fan.svg', 'foot_drift.svg', 'graph.svg']) {
+    const svg = readFileSync(path.join(dir, name), 'utf8');
+    assert.match(svg, /^<svg xmlns="http:\/\/www.w3.org\/2000\/svg"/, name);
+    assert.ok((svg.match(/<(polyline|circle|path) /g) ?? []).length > 10, name);
+  }
+});
