@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "modus/database.hpp"
-#include "modus/locomotion_planner.hpp"
 #include "modus/motion_graph.hpp"
+#include "modus/plan_types.hpp"
 
 namespace modus {
 

@@ -7,10 +7,10 @@
 
 #include "modus/body_model.hpp"
 #include "modus/database.hpp"
-#include "modus/locomotion_planner.hpp"
 #include "modus/motion_graph.hpp"
 #include "modus/motion_quality.hpp"
 #include "modus/motion_synthesis.hpp"
+#include "modus/multimodal_planner.hpp"
 #include "modus/scene.hpp"
 
 namespace modus {

@@ -107,7 +107,12 @@ TEST_CASE("random walks through the graph are continuous: no pops at transitions
       const GroundPose origin = at.compose(g.edges[e].entry);
       const int variant = rng.below(g.segments[g.edges[e].segment].variants());
       const SegmentTrack& vt = g.segments[g.edges[e].segment].variant_track(variant);
-      walk.steps.push_back({e, variant, origin, static_cast<int>(vt.root.size()) - 1});
+      PlanStep step;
+      step.edge = e;
+      step.variant = variant;
+      step.origin = origin;
+      step.frames = static_cast<int>(vt.root.size()) - 1;
+      walk.steps.push_back(step);
       at = origin.compose(vt.root.back());
       node = g.edges[e].to;
     }

@@ -1,4 +1,4 @@
-#include "modus/locomotion_planner.hpp"
+#include "modus/multimodal_planner.hpp"
 
 #include <catch2/catch.hpp>
 

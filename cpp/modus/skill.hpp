@@ -1,0 +1,41 @@
+// A motion skill sigma(pi) -> partial motion: asked by the planner for the partial motions it
+// can add at a node of the search tree. Adding a skill touches no planner code.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "modus/plan_types.hpp"
+
+namespace modus {
+
+// What a skill sees of a search-tree node.
+struct SearchNode {
+  int mode;
+  int graph_node;   // motion-graph node the character's locomotion continues from
+  GroundPose pose;  // ground pose of the root at the node
+  double g;         // cost so far
+  int depth;
+};
+
+// One partial motion a skill offers: where it leaves the character and how to rebuild it.
+struct Expansion {
+  int graph_node;
+  GroundPose pose;           // root ground pose at the end
+  double cost;               // added to g
+  int goal_frames = -1;      // >= 0: stopping after this many frames ends inside the goal region
+  double closest_m = 1e300;  // closest the partial motion comes to the goal
+  PlanStep step;             // skill, edge, variant, origin, frames (mode is set by the planner)
+};
+
+class Skill {
+ public:
+  virtual ~Skill() = default;
+  virtual std::string name() const = 0;
+  // Lambda's fast test, before any expensive work: could the skill act here at all?
+  virtual bool can_activate(const SearchNode&) const { return true; }
+  // The partial motions from this node; none means null (collisions, unreachable, ...).
+  virtual void expand(const SearchNode& node, std::vector<Expansion>& out) = 0;
+};
+
+}  // namespace modus
