@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -35,7 +36,8 @@ namespace {
 const char* kUsage = R"(usage:
   modus graph [--bvh FILE ...] [--manifest FILE] [--threshold M] [--out GRAPH] [--plot DIR] [--json]
   modus plan SCENE.json [--bvh FILE ...] [--manifest FILE] [--graph GRAPH] [--seed N] [--time-limit SECONDS]
-             [--goal X,Z] [--bvh-out FILE] [--json]
+             [--goal X,Z] [--solutions N] [--cull-max N] [--cull-cell M] [--no-culling] [--no-deformations]
+             [--progress] [--tree-out FILE] [--bvh-out FILE] [--json]
   modus mannequin --out FILE.glb [--bvh FILE ...] [--manifest FILE]
   modus help
 
@@ -153,6 +155,16 @@ int command_plan(const Arguments& args) {
   request.goal_x = scene.goal_x;
   request.goal_z = scene.goal_z;
   request.goal_radius = scene.goal_radius;
+  request.max_solutions = static_cast<int>(args.number("solutions", 1, 1, 1000));
+  request.use_deformations = !args.has("no-deformations");
+  if (args.has("no-culling")) request.cull_max_nodes = 0;
+  request.cull_max_nodes = static_cast<int>(args.number("cull-max", request.cull_max_nodes, 0, 1e6));
+  request.cull_cell_m = args.number("cull-cell", request.cull_cell_m, 0.05, 100.0);
+  if (args.has("progress"))
+    request.progress = [](const modus::PlanProgress& p) {
+      std::fprintf(stderr, "progress: %ld expansions, frontier %ld, %.2f m from the goal, %d solutions, %.0f ms\n",
+                   p.expansions, p.frontier, p.best_distance_m, p.solutions, p.elapsed_ms);
+    };
   if (args.has("goal")) {
     const std::string g = args.value("goal", "");
     const size_t comma = g.find(',');
@@ -167,6 +179,7 @@ int command_plan(const Arguments& args) {
   const modus::PlanOutcome& outcome = session.plan(request);
   const nlohmann::json j = modus::plan_summary_json(session);
 
+  if (args.has("tree-out")) write_file(args.value("tree-out", ""), modus::search_tree_json(session).dump() + "\n");
   if (outcome.result.success && args.has("bvh-out")) {
     const modus::BvhFile file = modus::export_bvh(session.database().skeleton, outcome.synthesized.motion);
     write_file(args.value("bvh-out", ""), modus::write_bvh(file));
@@ -207,7 +220,10 @@ int main(int argc, char** argv) {
     };
     if (command == "graph") return command_graph(Arguments(argc, argv, 2, with({"out", "plot"}), {"json"}));
     if (command == "plan")
-      return command_plan(Arguments(argc, argv, 2, with({"seed", "time-limit", "bvh-out", "goal"}), {"json"}));
+      return command_plan(
+          Arguments(argc, argv, 2,
+                    with({"seed", "time-limit", "bvh-out", "goal", "solutions", "cull-max", "cull-cell", "tree-out"}),
+                    {"json", "progress", "no-culling", "no-deformations"}));
     if (command == "mannequin") return command_mannequin(Arguments(argc, argv, 2, with({"out"}), {}));
     if (command == "help" || command == "--help" || command == "-h") {
       std::cout << kUsage;

@@ -172,21 +172,15 @@ PlanResult plan_multimodal(const std::vector<Skill*>& skill_set, const Task& tas
       result.skill_calls++;
       children.clear();
       skill->expand(node, children);
-      for (Expansion& x : children) {
+      int best_goal = -1;  // this expansion's cheapest child that ends in the goal
+      for (size_t c = 0; c < children.size(); ++c) {
+        Expansion& x = children[c];
         any_child = true;
         x.step.skill = k;
         x.step.mode = task.skills[k].to_mode;
         result.best_distance_m = std::min(result.best_distance_m, x.closest_m);
         if (x.step.mode == task.goal_mode && x.goal_frames >= 0) {
-          // A solution: the branch up to here, the last partial motion stopped in the goal.
-          Solution sol;
-          sol.cost = node.g + x.cost;
-          PlanStep last = x.step;
-          last.frames = x.goal_frames;
-          sol.steps.push_back(last);
-          for (int n = id; tree[n].parent >= 0; n = tree[n].parent) sol.steps.push_back(tree[n].step);
-          std::reverse(sol.steps.begin(), sol.steps.end());
-          result.solutions.push_back(std::move(sol));
+          if (best_goal < 0 || x.cost < children[best_goal].cost) best_goal = static_cast<int>(c);
           continue;
         }
         if (!closed.insert(state_key(x.step.mode, x.graph_node, x.pose, req.closed_cell_m, heading_bin)).second)
@@ -203,6 +197,18 @@ PlanResult plan_multimodal(const std::vector<Skill*>& skill_set, const Task& tas
         result.tree.back().x1 = x.pose.x;
         result.tree.back().z1 = x.pose.z;
         open.push({g + req.heuristic_weight * h, static_cast<int>(tree.size()) - 1});
+      }
+      if (best_goal >= 0) {
+        // A solution: the branch up to here, the last partial motion stopped in the goal.
+        const Expansion& x = children[best_goal];
+        Solution sol;
+        sol.cost = node.g + x.cost;
+        PlanStep last = x.step;
+        last.frames = x.goal_frames;
+        sol.steps.push_back(last);
+        for (int n = id; tree[n].parent >= 0; n = tree[n].parent) sol.steps.push_back(tree[n].step);
+        std::reverse(sol.steps.begin(), sol.steps.end());
+        result.solutions.push_back(std::move(sol));
       }
     }
     result.frontier_max = std::max(result.frontier_max, static_cast<long>(open.size()));

@@ -53,7 +53,13 @@ const PlanOutcome& PlanningSession::plan(PlanRequest request) {
   const Motion& m = outcome_.synthesized.motion;
   for (int f = 0; f < m.frames(); ++f) outcome_.path.push_back(m.ground(f));
   outcome_.partial_motions = static_cast<int>(outcome_.result.steps.size());
-  outcome_.modes = {"locomotion"};
+  // Modes in order, one entry per run of partial motions in the same mode; frames per mode.
+  const Task task = locomotion_task();
+  for (const PlanStep& step : outcome_.result.steps) {
+    const std::string& mode = task.modes[step.mode];
+    if (outcome_.modes.empty() || outcome_.modes.back() != mode) outcome_.modes.push_back(mode);
+    outcome_.mode_frames[mode] += step.frames;
+  }
   outcome_.collisions = check_collisions(db_.skeleton, body_, scene_, m);
   outcome_.quality = measure_quality(db_.skeleton, meter_, m);
   SlideTally source;

@@ -2,6 +2,7 @@
 // of clips, its motion graph, a scene, and the last plan with its synthesised motion.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,9 @@ namespace modus {
 struct PlanOutcome {
   PlanResult result;
   SynthesizedMotion synthesized;
-  std::vector<GroundPose> path;    // ground-projected root per frame
-  std::vector<std::string> modes;  // mode of each run of partial motions
+  std::vector<GroundPose> path;            // ground-projected root per frame
+  std::vector<std::string> modes;          // mode of each run of partial motions
+  std::map<std::string, int> mode_frames;  // frames made in each mode
   int partial_motions = 0;
   CollisionReport collisions;
   QualityReport quality;

@@ -71,6 +71,21 @@ nlohmann::json graph_summary_json(const PlanningSession& session) {
   };
 }
 
+nlohmann::json search_tree_json(const PlanningSession& session) {
+  const PlanResult& r = session.last_plan().result;
+  const Task task = locomotion_task();
+  nlohmann::json nodes = nlohmann::json::array();
+  for (const PlanTreeNode& n : r.tree)
+    nodes.push_back({{"parent", n.parent},
+                     {"mode", task.modes[n.mode]},
+                     {"skill", task.skills[n.skill].skill},
+                     {"from", {round_to(n.x0, 4), round_to(n.z0, 4)}},
+                     {"to", {round_to(n.x1, 4), round_to(n.z1, 4)}}});
+  nlohmann::json solution = nlohmann::json::array();
+  for (const PlanStep& s : r.steps) solution.push_back({round_to(s.origin.x, 4), round_to(s.origin.z, 4)});
+  return {{"nodes", nodes}, {"solution_path", solution}, {"solutions", r.solutions.size()}};
+}
+
 nlohmann::json plan_summary_json(const PlanningSession& session) {
   const PlanOutcome& o = session.last_plan();
   nlohmann::json j = {
@@ -84,6 +99,11 @@ nlohmann::json plan_summary_json(const PlanningSession& session) {
       {"plan_ms", round_to(o.result.plan_ms, 2)},
       {"expansions", o.result.expansions},
       {"tree_nodes", o.result.tree_nodes},
+      {"culled_nodes", o.result.culled_nodes},
+      {"frontier_max", o.result.frontier_max},
+      {"skill_calls", o.result.skill_calls},
+      {"solutions", static_cast<int>(o.result.solutions.size())},
+      {"mode_frames", o.mode_frames},
       {"start_node", o.result.start_node},
       {"goal_error_m", round_to(o.goal_error_m, 6)},
       {"collisions", o.collisions.frames_in_collision},

@@ -23,7 +23,7 @@ PlanRequest request_for(const Scene& scene, uint64_t seed) {
 // Statistical, as OMPL's planner tests: over 20 seeds (start phases) at least 95 % succeed,
 // and every success reaches the goal without a single frame in collision.
 TEST_CASE("locomotion plans reach the goal without collisions in the shipped scenes") {
-  for (const char* name : {"corridor", "obstacles"}) {
+  for (const char* name : {"corridor", "obstacles", "narrow"}) {
     PlanningSession& s = test::default_session();
     s.set_scene(test::load_scene(name));
     int solved = 0;
