@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <queue>
 #include <stdexcept>
 #include <string>
@@ -90,146 +91,185 @@ std::string precheck(const Scene& scene, const PlanRequest& req) {
 
 }  // namespace
 
-PlanResult plan_multimodal(const std::vector<Skill*>& skill_set, const Task& task, const MotionGraph& graph,
-                           const Scene& given_scene, const PlanRequest& req) {
+struct MultimodalSearch::State {
   using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  auto elapsed_ms = [&] { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
-  PlanResult result;
-  result.start_node = start_node_for_seed(graph, req.seed);
-  result.best_distance_m = planar_length(req.start.x - req.goal_x, req.start.z - req.goal_z);
-
-  // The task's skills, resolved to the skill set.
-  std::vector<Skill*> skills;
-  for (const TaskSkill& k : task.skills) {
-    auto it = std::find_if(skill_set.begin(), skill_set.end(), [&](Skill* s) { return s->name() == k.skill; });
-    if (it == skill_set.end())
-      throw std::invalid_argument("the task names skill '" + k.skill + "', which is not in the set");
-    skills.push_back(*it);
+  State(const std::vector<Skill*>& skill_set, const Task& t, const MotionGraph& g, const Scene& given_scene,
+        const PlanRequest& r)
+      : task(t),
+        graph(g),
+        req(r),
+        scene(with_search_bounds(given_scene, r)),
+        floor(scene, r.goal_x, r.goal_z, r.floor_cell_m, 0.05),
+        t0(Clock::now()) {
+    for (const TaskSkill& k : task.skills) {
+      auto it = std::find_if(skill_set.begin(), skill_set.end(), [&](Skill* s) { return s->name() == k.skill; });
+      if (it == skill_set.end())
+        throw std::invalid_argument("the task names skill '" + k.skill + "', which is not in the set");
+      skills.push_back(*it);
+    }
+    for (size_t m = 0; m < task.modes.size(); ++m) lambda.push_back(task.activated(static_cast<int>(m)));
+    heading_bin = deg_to_rad(req.closed_heading_deg);
   }
-  std::vector<std::vector<int>> lambda(task.modes.size());
-  for (size_t m = 0; m < task.modes.size(); ++m) lambda[m] = task.activated(static_cast<int>(m));
+  double elapsed_ms() const { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+  double heuristic(const GroundPose& p) const { return std::max(0.0, floor.at(p.x, p.z) - req.goal_radius); }
 
-  const Scene scene = with_search_bounds(given_scene, req);
-  result.reason = precheck(scene, req);
-  if (!result.reason.empty()) return result;
+  const Task& task;
+  const MotionGraph& graph;
+  const PlanRequest req;
+  const Scene scene;
   // Walking distance around the boxes; infinite where walls cut a place off from the goal.
-  const FloorDistance floor(scene, req.goal_x, req.goal_z, req.floor_cell_m, 0.05);
-  if (!floor.reachable(req.start.x, req.start.z)) {
-    result.reason = "the goal is unreachable: walls separate it from the start";
-    result.plan_ms = elapsed_ms();
-    return result;
-  }
-  auto heuristic = [&](const GroundPose& p) { return std::max(0.0, floor.at(p.x, p.z) - req.goal_radius); };
+  const FloorDistance floor;
+  const Clock::time_point t0;
+  std::vector<Skill*> skills;
+  std::vector<std::vector<int>> lambda;
+  double heading_bin = 0;
 
+  PlanResult result;
   std::vector<TreeNode> tree;
   std::priority_queue<Open, std::vector<Open>, std::greater<Open>> open;
   std::unordered_set<uint64_t> closed;
   std::unordered_map<uint64_t, int> per_cell;
-  const double heading_bin = deg_to_rad(req.closed_heading_deg);
-  tree.push_back({{task.start_mode, result.start_node, req.start, 0.0, 0}, -1, {}});
-  tree.back().step.origin = req.start;
-  open.push({req.heuristic_weight * heuristic(req.start), 0});
-  auto record = [&](int parent, const PlanStep& step) {
-    const GroundPose& a = tree[parent].node.pose;
-    result.tree.push_back({parent, step.mode, step.skill, a.x, a.z, 0, 0});
-  };
-  bool any_child = false;
-  double last_progress = 0.0;
   std::vector<Expansion> children;
+  bool any_child = false, done = false, cancel_requested = false;
+  double last_progress = 0.0;
+};
 
-  while (!open.empty()) {
+MultimodalSearch::MultimodalSearch(const std::vector<Skill*>& skills, const Task& task, const MotionGraph& graph,
+                                   const Scene& scene, const PlanRequest& request)
+    : s_(std::make_unique<State>(skills, task, graph, scene, request)) {
+  State& s = *s_;
+  PlanResult& result = s.result;
+  result.start_node = start_node_for_seed(graph, request.seed);
+  result.best_distance_m = planar_length(request.start.x - request.goal_x, request.start.z - request.goal_z);
+  result.reason = precheck(s.scene, request);
+  if (result.reason.empty() && !s.floor.reachable(request.start.x, request.start.z))
+    result.reason = "the goal is unreachable: walls separate it from the start";
+  if (!result.reason.empty()) {
+    s.done = true;
+    result.plan_ms = s.elapsed_ms();
+    return;
+  }
+  s.tree.push_back({{task.start_mode, result.start_node, request.start, 0.0, 0}, -1, {}});
+  s.open.push({request.heuristic_weight * s.heuristic(request.start), 0});
+}
+
+MultimodalSearch::~MultimodalSearch() = default;
+
+void MultimodalSearch::cancel() { s_->cancel_requested = true; }
+bool MultimodalSearch::done() const { return s_->done; }
+const PlanResult& MultimodalSearch::result() const { return s_->result; }
+
+PlanProgress MultimodalSearch::progress() const {
+  const State& s = *s_;
+  return {s.result.expansions, static_cast<long>(s.open.size()), s.result.best_distance_m, s.elapsed_ms(),
+          static_cast<int>(s.result.solutions.size())};
+}
+
+bool MultimodalSearch::run(double slice_ms) {
+  State& s = *s_;
+  if (s.done) return true;
+  const PlanRequest& req = s.req;
+  PlanResult& result = s.result;
+  const double slice_end = s.elapsed_ms() + slice_ms;
+  bool stop = false;
+  while (!s.open.empty() && !stop) {
     if ((result.expansions & 15) == 0) {
-      const double now = elapsed_ms();
+      const double now = s.elapsed_ms();
       if (now > req.time_limit_s * 1000.0) {
         result.reason = "time limit of " + short_number(req.time_limit_s) + " s reached";
         break;
       }
-      if (req.cancelled && req.cancelled()) {
+      if (s.cancel_requested || (req.cancelled && req.cancelled())) {
         result.reason = "cancelled";
         break;
       }
-      if (req.progress && now - last_progress >= req.progress_interval_ms) {
-        last_progress = now;
-        req.progress({result.expansions, static_cast<long>(open.size()), result.best_distance_m, now,
-                      static_cast<int>(result.solutions.size())});
+      if (req.progress && now - s.last_progress >= req.progress_interval_ms) {
+        s.last_progress = now;
+        req.progress(progress());
       }
+      if (now >= slice_end) return false;  // more to do: call run again
     }
     if (result.expansions >= req.max_expansions) {
       result.reason = "expansion limit of " + std::to_string(req.max_expansions) + " reached";
       break;
     }
-    const int id = open.top().id;
-    open.pop();
+    const int id = s.open.top().id;
+    s.open.pop();
     result.expansions++;
-    const SearchNode node = tree[id].node;
-    for (int k : lambda[node.mode]) {
-      Skill* skill = skills[k];
+    const SearchNode node = s.tree[id].node;
+    for (int k : s.lambda[node.mode]) {
+      Skill* skill = s.skills[k];
       if (!skill->can_activate(node)) {
         result.activation_refusals++;
         continue;
       }
       result.skill_calls++;
-      children.clear();
-      skill->expand(node, children);
+      s.children.clear();
+      skill->expand(node, s.children);
       int best_goal = -1;  // this expansion's cheapest child that ends in the goal
-      for (size_t c = 0; c < children.size(); ++c) {
-        Expansion& x = children[c];
-        any_child = true;
+      for (size_t c = 0; c < s.children.size(); ++c) {
+        Expansion& x = s.children[c];
+        s.any_child = true;
         x.step.skill = k;
-        x.step.mode = task.skills[k].to_mode;
+        x.step.mode = s.task.skills[k].to_mode;
         result.best_distance_m = std::min(result.best_distance_m, x.closest_m);
-        if (x.step.mode == task.goal_mode && x.goal_frames >= 0) {
-          if (best_goal < 0 || x.cost < children[best_goal].cost) best_goal = static_cast<int>(c);
+        if (x.step.mode == s.task.goal_mode && x.goal_frames >= 0) {
+          if (best_goal < 0 || x.cost < s.children[best_goal].cost) best_goal = static_cast<int>(c);
           continue;
         }
-        if (!closed.insert(state_key(x.step.mode, x.graph_node, x.pose, req.closed_cell_m, heading_bin)).second)
+        if (!s.closed.insert(state_key(x.step.mode, x.graph_node, x.pose, req.closed_cell_m, s.heading_bin)).second)
           continue;
-        const double h = heuristic(x.pose);
+        const double h = s.heuristic(x.pose);
         if (!std::isfinite(h)) continue;
-        if (req.cull_max_nodes > 0 && ++per_cell[cell_key(x.pose.x, x.pose.z, req.cull_cell_m)] > req.cull_max_nodes) {
+        if (req.cull_max_nodes > 0 &&
+            ++s.per_cell[cell_key(x.pose.x, x.pose.z, req.cull_cell_m)] > req.cull_max_nodes) {
           result.culled_nodes++;
           continue;
         }
         const double g = node.g + x.cost;
-        tree.push_back({{x.step.mode, x.graph_node, x.pose, g, node.depth + 1}, id, x.step});
-        record(id, x.step);
-        result.tree.back().x1 = x.pose.x;
-        result.tree.back().z1 = x.pose.z;
-        open.push({g + req.heuristic_weight * h, static_cast<int>(tree.size()) - 1});
+        s.tree.push_back({{x.step.mode, x.graph_node, x.pose, g, node.depth + 1}, id, x.step});
+        result.tree.push_back({id, x.step.mode, x.step.skill, node.pose.x, node.pose.z, x.pose.x, x.pose.z});
+        s.open.push({g + req.heuristic_weight * h, static_cast<int>(s.tree.size()) - 1});
       }
       if (best_goal >= 0) {
         // A solution: the branch up to here, the last partial motion stopped in the goal.
-        const Expansion& x = children[best_goal];
+        const Expansion& x = s.children[best_goal];
         Solution sol;
         sol.cost = node.g + x.cost;
         PlanStep last = x.step;
         last.frames = x.goal_frames;
         sol.steps.push_back(last);
-        for (int n = id; tree[n].parent >= 0; n = tree[n].parent) sol.steps.push_back(tree[n].step);
+        for (int n = id; s.tree[n].parent >= 0; n = s.tree[n].parent) sol.steps.push_back(s.tree[n].step);
         std::reverse(sol.steps.begin(), sol.steps.end());
         result.solutions.push_back(std::move(sol));
       }
     }
-    result.frontier_max = std::max(result.frontier_max, static_cast<long>(open.size()));
-    if (static_cast<int>(result.solutions.size()) >= req.max_solutions) break;
+    result.frontier_max = std::max(result.frontier_max, static_cast<long>(s.open.size()));
+    stop = static_cast<int>(result.solutions.size()) >= req.max_solutions;
   }
-  result.tree_nodes = static_cast<long>(tree.size());
-  result.plan_ms = elapsed_ms();
+  s.done = true;
+  result.tree_nodes = static_cast<long>(s.tree.size());
+  result.plan_ms = s.elapsed_ms();
   if (!result.solutions.empty()) {
     std::stable_sort(result.solutions.begin(), result.solutions.end(),
                      [](const Solution& a, const Solution& b) { return a.cost < b.cost; });
     result.success = true;
     result.reason.clear();
     result.steps = result.solutions.front().steps;
-    return result;
+  } else if (result.reason.empty()) {
+    result.reason = s.any_child ? "the goal is unreachable: the search exhausted every collision-free motion "
+                                  "(closest approach " +
+                                      short_number(result.best_distance_m) + " m)"
+                                : "no collision-free motion leaves the start pose";
   }
-  if (result.reason.empty())
-    result.reason = any_child ? "the goal is unreachable: the search exhausted every collision-free motion "
-                                "(closest approach " +
-                                    short_number(result.best_distance_m) + " m)"
-                              : "no collision-free motion leaves the start pose";
-  return result;
+  return true;
+}
+
+PlanResult plan_multimodal(const std::vector<Skill*>& skills, const Task& task, const MotionGraph& graph,
+                           const Scene& scene, const PlanRequest& request) {
+  MultimodalSearch search(skills, task, graph, scene, request);
+  search.run(std::numeric_limits<double>::infinity());
+  return search.result();
 }
 
 PlanResult plan_locomotion(const MotionGraph& graph, const Scene& scene, const PlanRequest& request) {

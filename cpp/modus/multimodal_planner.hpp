@@ -16,8 +16,28 @@
 
 namespace modus {
 
-// `skills` is Sigma; the task's skills name them. Throws std::invalid_argument when the task
-// names a skill that is not in the set.
+// The search as an object that runs in slices, so that a single-threaded caller (the page's
+// worker) can answer a Cancel between them. `skills` is Sigma; the task's skills name them
+// (std::invalid_argument when one is not in the set). Skills, task, graph and scene must
+// outlive the search.
+class MultimodalSearch {
+ public:
+  MultimodalSearch(const std::vector<Skill*>& skills, const Task& task, const MotionGraph& graph, const Scene& scene,
+                   const PlanRequest& request);
+  ~MultimodalSearch();
+  // Searches for about `slice_ms`; true when the search has finished (result() is final).
+  bool run(double slice_ms);
+  void cancel();  // the next slice ends the search with reason "cancelled"
+  bool done() const;
+  PlanProgress progress() const;
+  const PlanResult& result() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
+
+// The whole search in one call.
 PlanResult plan_multimodal(const std::vector<Skill*>& skills, const Task& task, const MotionGraph& graph,
                            const Scene& scene, const PlanRequest& request);
 

@@ -1,20 +1,24 @@
 #include "modus/planning_session.hpp"
 
 #include <chrono>
+#include <limits>
 #include <stdexcept>
 
 #include "modus/foot_lock.hpp"
 #include "modus/graph_file.hpp"
+#include "modus/locomotion_skill.hpp"
 
 namespace modus {
 
 void PlanningSession::add_clip(const std::string& name, const std::string& label, const std::string& bvh_text,
                                const ImportOptions& options) {
+  search_.reset();
   add_bvh_clip(db_, name, label, bvh_text, options);
   has_graph_ = false;
 }
 
 void PlanningSession::clear_clips() {
+  search_.reset();
   db_ = Database{};
   has_graph_ = false;
 }
@@ -30,7 +34,9 @@ double PlanningSession::load_graph(const std::vector<uint8_t>& bytes, const std:
 template <class MakeGraph>
 double PlanningSession::install_graph(MakeGraph make) {
   const auto t0 = std::chrono::steady_clock::now();
-  has_graph_ = false;
+  search_.reset();
+  // The body depends on the skeleton alone; a graph that fails to build or load leaves the
+  // current one in place.
   body_ = make_body_model(db_.skeleton);
   graph_ = make();
   std::vector<const Motion*> motions;
@@ -42,21 +48,48 @@ double PlanningSession::install_graph(MakeGraph make) {
 }
 
 const PlanOutcome& PlanningSession::plan(PlanRequest request) {
+  begin_plan(std::move(request));
+  continue_plan(std::numeric_limits<double>::infinity());
+  return outcome_;
+}
+
+void PlanningSession::begin_plan(PlanRequest request) {
   if (!has_graph_) throw std::logic_error("no motion graph: load clips and build the graph first");
   if (!has_scene_) throw std::logic_error("no scene set");
+  search_.reset();
   request.start = scene_.start;
+  request_ = std::move(request);
   outcome_ = PlanOutcome{};
-  outcome_.result = plan_locomotion(graph_, scene_, request);
-  if (!outcome_.result.success) return outcome_;
+  locomotion_ = std::make_unique<LocomotionSkill>(graph_, scene_, request_);
+  search_ = std::make_unique<MultimodalSearch>(std::vector<Skill*>{locomotion_.get()}, task_, graph_, scene_, request_);
+}
+
+bool PlanningSession::continue_plan(double slice_ms) {
+  if (!search_) return true;
+  if (!search_->run(slice_ms)) return false;
+  outcome_.result = search_->result();
+  search_.reset();
+  finish_plan();
+  return true;
+}
+
+void PlanningSession::cancel_plan() {
+  if (search_) search_->cancel();
+}
+
+PlanProgress PlanningSession::plan_progress() const { return search_ ? search_->progress() : PlanProgress{}; }
+
+void PlanningSession::finish_plan() {
+  const PlanRequest& request = request_;
+  if (!outcome_.result.success) return;
   outcome_.synthesized = synthesize_plan(db_, graph_, outcome_.result, scene_.start);
   lock_feet(db_.skeleton, meter_, outcome_.synthesized.motion);
   const Motion& m = outcome_.synthesized.motion;
   for (int f = 0; f < m.frames(); ++f) outcome_.path.push_back(m.ground(f));
   outcome_.partial_motions = static_cast<int>(outcome_.result.steps.size());
   // Modes in order, one entry per run of partial motions in the same mode; frames per mode.
-  const Task task = locomotion_task();
   for (const PlanStep& step : outcome_.result.steps) {
-    const std::string& mode = task.modes[step.mode];
+    const std::string& mode = task_.modes[step.mode];
     if (outcome_.modes.empty() || outcome_.modes.back() != mode) outcome_.modes.push_back(mode);
     outcome_.mode_frames[mode] += step.frames;
   }
@@ -72,7 +105,6 @@ const PlanOutcome& PlanningSession::plan(PlanRequest request) {
   const GroundPose& end = outcome_.path.back();
   outcome_.goal_error_m = planar_length(end.x - request.goal_x, end.z - request.goal_z);
   outcome_.duration_s = (m.frames() - 1) / m.fps;
-  return outcome_;
 }
 
 double PlanningSession::source_foot_slide_mps() const {

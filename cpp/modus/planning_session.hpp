@@ -3,6 +3,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,9 @@ class PlanningSession {
   double build_graph(const GraphParams& params = {});
   // Loads a graph saved with save_graph for the clips added so far (throws InputError).
   double load_graph(const std::vector<uint8_t>& bytes, const std::string& source);
+  // Changing the clips, the graph or the scene abandons a plan under way.
   void set_scene(const Scene& scene) {
+    search_.reset();
     scene_ = scene;
     has_scene_ = true;
   }
@@ -49,6 +52,14 @@ class PlanningSession {
   // Plans from the scene's start to the request's goal; the request's start is replaced by
   // the scene's. Requires a graph and a scene (throws std::logic_error otherwise).
   const PlanOutcome& plan(PlanRequest request);
+  // The same in slices: begin, then continue until it returns true (the outcome is then in
+  // last_plan()); cancel makes the next slice finish with reason "cancelled".
+  void begin_plan(PlanRequest request);
+  bool continue_plan(double slice_ms);
+  void cancel_plan();
+  bool planning() const { return search_ != nullptr; }
+  PlanProgress plan_progress() const;
+  const Task& task() const { return task_; }
 
   const Database& database() const { return db_; }
   const MotionGraph& graph() const { return graph_; }
@@ -63,6 +74,8 @@ class PlanningSession {
   const FootSlideMeter& foot_slide_meter() const { return meter_; }
 
  private:
+  void finish_plan();
+
   template <class MakeGraph>
   double install_graph(MakeGraph make);
 
@@ -72,6 +85,10 @@ class PlanningSession {
   FootSlideMeter meter_;
   Scene scene_;
   PlanOutcome outcome_;
+  Task task_ = locomotion_task();
+  PlanRequest request_;  // of the plan under way: skills and search refer to it
+  std::unique_ptr<Skill> locomotion_;
+  std::unique_ptr<MultimodalSearch> search_;
   bool has_graph_ = false, has_scene_ = false;
   double build_ms_ = 0.0;
 };

@@ -73,10 +73,11 @@ nlohmann::json graph_summary_json(const PlanningSession& session) {
 
 nlohmann::json search_tree_json(const PlanningSession& session) {
   const PlanResult& r = session.last_plan().result;
-  const Task task = locomotion_task();
+  const Task& task = session.task();
   nlohmann::json nodes = nlohmann::json::array();
+  // Node k of the list is search-tree node k + 1; parent -1 is the start.
   for (const PlanTreeNode& n : r.tree)
-    nodes.push_back({{"parent", n.parent},
+    nodes.push_back({{"parent", n.parent - 1},
                      {"mode", task.modes[n.mode]},
                      {"skill", task.skills[n.skill].skill},
                      {"from", {round_to(n.x0, 4), round_to(n.z0, 4)}},

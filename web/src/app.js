@@ -42,6 +42,23 @@ export class ModusApp {
     this.motion = null;
     /** @type {string} */
     this.status = 'loading';
+    /**
+     * Every progress message of database loads since the page opened, oldest first
+     * ({stage, done, total, ms: time since page start}); scripts and tests read it.
+     * @type {{stage: string, done: number, total: number, ms: number}[]}
+     */
+    this.progressLog = [];
+    /**
+     * The database in use (no mannequin bytes): {source, graph, graphSource, graphMs,
+     * graphFileError?, clipNames, plotsError?}, or null before the first load.
+     * @type {object | null}
+     */
+    this.database = null;
+    this._onProgress = (progress) => {
+      this.progressLog.push({ stage: progress.stage, done: progress.done, total: progress.total,
+        ms: Math.round(performance.now()) });
+      if (this.status === 'loading') this.panel.showProgress(progress);
+    };
 
     /** @type {Map<string, object>} */
     this._sceneCache = new Map();
@@ -85,7 +102,8 @@ export class ModusApp {
   /** Loads the scene list and the default database, then shows the first scene. */
   start() {
     return this._enqueue(async () => {
-      const [names, info] = await Promise.all([fetchJson('scenes/index.json'), this.client.init()]);
+      const [names, info] = await Promise.all([fetchJson('scenes/index.json'),
+        this.client.init({ onProgress: this._onProgress })]);
       if (!Array.isArray(names) || names.length === 0) throw new Error('scenes/index.json lists no scenes');
       this.sceneNames = names.map(String);
       await this._useDatabase(info, info.database || 'default database');
@@ -142,7 +160,8 @@ export class ModusApp {
   }
 
   /**
-   * Replaces the database with BVH files and rebuilds the graph and the mannequin.
+   * Replaces the database with BVH files and builds the graph (never from a graph file),
+   * the mannequin and the graph pictures.
    * On failure the previous database stays in use.
    * @param {Iterable<File | import('./worker/protocol.js').ClipSource>} files
    * @returns {Promise<object>} the GraphSummary
@@ -150,7 +169,7 @@ export class ModusApp {
   loadClips(files) {
     const list = [...files];
     return this._enqueue(async () => {
-      const info = await this.client.loadClips(list);
+      const info = await this.client.loadClips(list, { onProgress: this._onProgress });
       await this._useDatabase(info, `${list.length} file${list.length === 1 ? '' : 's'}`);
       this._setStatus('ready');
       return info.graph;
@@ -160,7 +179,7 @@ export class ModusApp {
   /** Goes back to the default database (mocap/manifest.json). */
   loadDefaultDatabase() {
     return this._enqueue(async () => {
-      const info = await this.client.init();
+      const info = await this.client.init({ onProgress: this._onProgress });
       await this._useDatabase(info, info.database || 'default database');
       this._setStatus('ready');
       return info.graph;
@@ -234,7 +253,11 @@ export class ModusApp {
     this.character = character;
     this.viewer.scene.add(character.root);
     this._showCharacterAtStart();
-    this.panel.showDatabase(info.graph, source, info.clipNames);
+    const { graph, graphSource, graphMs, graphFileError, clipNames, plotsError } = info;
+    this.database = { source, graph, graphSource, graphMs, clipNames,
+      ...(graphFileError ? { graphFileError } : {}), ...(plotsError ? { plotsError } : {}) };
+    this.panel.showDatabase(graph, source, clipNames, { graphSource, graphMs, graphFileError });
+    this.panel.showPictures(info.plots, plotsError);
   }
 
   /** Drops the shown motion and path; the character waits at the start. */

@@ -15,6 +15,8 @@ const app = new ModusApp({
  * - loadClips(files) → Promise<GraphSummary>   (File objects or {name, text, label?} clips)
  * - ready → Promise that settles when start-up is done
  * - status, scenes, scene: current values
+ * - database: the database in use ({source, graph, graphSource: 'file' | 'built', graphMs, clipNames, …}) or null
+ * - progressLog: every load progress message so far ({stage, done, total, ms}), oldest first
  */
 window.modus = {
   app,
@@ -26,4 +28,6 @@ window.modus = {
   get status() { return app.status; },
   get scenes() { return [...app.sceneNames]; },
   get scene() { return app.sceneName; },
+  get database() { return app.database; },
+  get progressLog() { return app.progressLog; },
 };

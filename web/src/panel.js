@@ -1,6 +1,17 @@
+/** Captions of the graph pictures (keys of planner.graphPlots()), in display order. */
+export const PICTURES = Object.freeze([
+  { key: 'deformation_fan', caption: 'Deformation fan (Fig. 5)',
+    alt: 'Deformation fan: the deformed variants of a clip, fanning out from the original path (paper Figure 5)' },
+  { key: 'foot_drift', caption: 'Heel and toe drift (Fig. 4)',
+    alt: 'Heel and toe drift of the deformed clips (paper Figure 4)' },
+  { key: 'graph', caption: 'Motion graph',
+    alt: 'The motion graph: its nodes and transition edges' },
+]);
+
 /**
- * The DOM side panel: status line, busy spinner, error banner, scene selector, goal,
- * last-plan summary and database info. Holds no app state; ModusApp drives it.
+ * The DOM side panel: status line, busy spinner, load progress, error banner, scene
+ * selector, goal, last-plan summary, database info and the graph pictures (with their
+ * full-size viewer). Holds no app state; ModusApp drives it.
  */
 export class Panel {
   /** @param {Document} doc */
@@ -21,8 +32,21 @@ export class Panel {
     this.playButton = /** @type {HTMLButtonElement} */ ($('play-button'));
     this.scrubber = /** @type {HTMLInputElement} */ ($('scrubber'));
     this.timeLabel = $('time-label');
+    this.progress = $('progress');
+    this.progressTrack = $('progress-track');
+    this.progressFill = $('progress-fill');
+    this.progressText = $('progress-text');
+    this.pictures = $('pictures');
+    this.viewerDialog = /** @type {HTMLDialogElement} */ ($('picture-viewer'));
+    this.viewerImage = /** @type {HTMLImageElement} */ ($('picture-viewer-image'));
+    this.viewerCaption = $('picture-viewer-caption');
+    /** @type {string[]} blob: URLs of the shown pictures, revoked when they are replaced */
+    this._pictureUrls = [];
 
     $('banner-close').addEventListener('click', () => this.clearError());
+    // The full-size picture closes on Esc (native for a modal dialog) or any click.
+    this.viewerDialog.addEventListener('click', () => this.viewerDialog.close());
+    this.viewerDialog.addEventListener('close', () => this.viewerImage.removeAttribute('src'));
   }
 
   /**
@@ -41,6 +65,25 @@ export class Panel {
     this.sceneSelect.disabled = busy || this.sceneSelect.options.length === 0;
     this.fileInput.disabled = busy;
     this.defaultButton.disabled = busy;
+    if (kind !== 'loading') this.progress.hidden = true;
+  }
+
+  /**
+   * Shows the progress of a database load under the status line (hidden again when the
+   * status leaves `loading`). Single-step stages that are not done yet show a moving bar.
+   * @param {{stage: string, done: number, total: number}} progress
+   */
+  showProgress({ stage, done, total }) {
+    const counted = total > 1;
+    const fraction = total > 0 ? Math.min(Math.max(done / total, 0), 1) : 0;
+    const indeterminate = !counted && fraction < 1;
+    this.progressText.textContent = counted ? `${stage} ${done} / ${total}` : `${stage}…`;
+    this.progressTrack.classList.toggle('indeterminate', indeterminate);
+    this.progressFill.style.width = indeterminate ? '' : `${(fraction * 100).toFixed(1)}%`;
+    if (indeterminate) this.progressTrack.removeAttribute('aria-valuenow');
+    else this.progressTrack.setAttribute('aria-valuenow', String(Math.round(fraction * 100)));
+    this.progressTrack.setAttribute('aria-valuetext', this.progressText.textContent);
+    this.progress.hidden = false;
   }
 
   /** @param {string} message */
@@ -80,6 +123,8 @@ export class Panel {
         ['Plan time', unit(summary.plan_ms, 0, 'ms')],
         ['Goal error', unit(summary.goal_error_m, 3, 'm')],
         ['Collisions', fmt(summary.collisions, 0)],
+        ['Deformed steps', fmt(summary.deformed_steps, 0)],
+        ['Foot slide (plan / source)', slide(summary.foot_slide_mps, summary.source_foot_slide_mps)],
         ['Expansions', fmt(summary.expansions, 0)],
       ]
       : [
@@ -99,6 +144,7 @@ export class Panel {
       dd.textContent = value;
       if (key === 'Result') dd.className = summary.success ? 'good' : 'bad';
       if (key === 'Collisions' && summary.collisions > 0) dd.className = 'bad';
+      if (key === 'Modes') dd.className = 'wrap';
       list.append(dt, dd);
     }
     this.summary.replaceChildren(list);
@@ -113,15 +159,82 @@ export class Panel {
    * @param {object} graph   GraphSummary.
    * @param {string} source  Where the clips came from, e.g. "cmu69" or "3 files".
    * @param {string[]} clipNames
+   * @param {object} [how]   How the graph came to be (DatabaseInfo fields).
+   * @param {'file' | 'built'} [how.graphSource]
+   * @param {number} [how.graphMs]
+   * @param {string} [how.graphFileError]  Why a graph file was not used.
    */
-  showDatabase(graph, source, clipNames) {
+  showDatabase(graph, source, clipNames, { graphSource, graphMs, graphFileError } = {}) {
+    const ms = Number.isFinite(graphMs) ? graphMs : graph.build_ms;
+    const took = Number.isFinite(ms) ? ` in ${fmt(ms, 0)} ms` : '';
+    const origin = graphSource === 'file' ? `loaded from graph file${took}` : took ? `built${took}` : '';
     const line = document.createElement('p');
     line.textContent = `${source}: ${fmt(graph.clips ?? clipNames.length, 0)} clips, ` +
       `${fmt(graph.frames, 0)} frames, ${fmt(graph.nodes, 0)} nodes, ${fmt(graph.edges, 0)} edges` +
-      (Number.isFinite(graph.build_ms) ? `, built in ${fmt(graph.build_ms, 0)} ms` : '');
+      (origin ? `, ${origin}` : '');
+    line.dataset.graphSource = graphSource ?? '';
+    const parts = [line];
+    if (graphFileError) {
+      const note = muted('Graph file not used; built instead.');
+      note.classList.add('note');
+      note.title = graphFileError;
+      parts.push(note);
+    }
     const clips = muted(clipNames.join(', '));
     clips.classList.add('clips');
-    this.database.replaceChildren(line, clips);
+    parts.push(clips);
+    this.database.replaceChildren(...parts);
+  }
+
+  /**
+   * Shows the graph pictures as thumbnails (blob: URL images, never markup); a click opens
+   * one full size. null shows `error` (or nothing to show) instead.
+   * @param {Record<string, string> | null} plots  SVG text by PICTURES key.
+   * @param {string} [error]
+   */
+  showPictures(plots, error) {
+    this.viewerDialog.close();
+    for (const url of this._pictureUrls) URL.revokeObjectURL(url);
+    this._pictureUrls = [];
+    const items = plots ? PICTURES.filter(({ key }) => typeof plots[key] === 'string') : [];
+    if (items.length === 0) {
+      this.pictures.replaceChildren(muted(error ? `No pictures: ${error}` : 'No pictures.'));
+      return;
+    }
+    const thumbs = items.map(({ key, caption, alt }) => {
+      const url = URL.createObjectURL(new Blob([plots[key]], { type: 'image/svg+xml' }));
+      this._pictureUrls.push(url);
+      const button = document.createElement('button');
+      button.type = 'button';
+      button.className = 'thumb';
+      button.dataset.picture = key;
+      button.title = `${caption}: click to enlarge`;
+      const img = document.createElement('img');
+      img.src = url;
+      img.alt = alt;
+      img.decoding = 'async';
+      const label = document.createElement('span');
+      label.className = 'thumb-caption';
+      label.textContent = caption;
+      button.append(img, label);
+      button.addEventListener('click', () => this.showPicture(url, caption, alt, img.naturalWidth / img.naturalHeight));
+      return button;
+    });
+    this.pictures.replaceChildren(...thumbs);
+  }
+
+  /**
+   * Opens one picture full size in the overlay.
+   * @param {string} url @param {string} caption @param {string} alt
+   * @param {number} [aspect]  width / height, to fill the window (SVG scales up sharply)
+   */
+  showPicture(url, caption, alt, aspect) {
+    if (Number.isFinite(aspect) && aspect > 0) this.viewerImage.style.setProperty('--aspect', String(aspect));
+    else this.viewerImage.style.removeProperty('--aspect');
+    this.viewerImage.src = url;
+    this.viewerImage.alt = alt;
+    this.viewerCaption.textContent = caption;
+    if (!this.viewerDialog.open) this.viewerDialog.showModal();
   }
 }
 
@@ -143,6 +256,13 @@ function fmt(value, digits) {
 function unit(value, digits, suffix) {
   const text = fmt(value, digits);
   return text === '–' ? text : `${text} ${suffix}`;
+}
+
+/** "0.320 / 0.341 m/s" @param {unknown} plan @param {unknown} source */
+function slide(plan, source) {
+  const a = fmt(plan, 3);
+  const b = fmt(source, 3);
+  return a === '–' && b === '–' ? '–' : `${a} / ${b} m/s`;
 }
 
 /** "walk, walk, turn" → "walk ×2 → turn" @param {string[]} modes */

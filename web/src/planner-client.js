@@ -4,6 +4,11 @@ import { PlannerError } from './planner-error.js';
 /** @typedef {import('./worker/protocol.js').ClipSource} ClipSource */
 /** @typedef {import('./worker/protocol.js').DatabaseInfo} DatabaseInfo */
 /** @typedef {import('./worker/protocol.js').PlanResult} PlanResult */
+/** @typedef {import('./worker/protocol.js').ProgressMessage} ProgressMessage */
+/**
+ * Called with each progress message of a running `init` / `loadClips`.
+ * @typedef {(progress: {stage: string, done: number, total: number, requestId: number}) => void} ProgressCallback
+ */
 
 /**
  * Promise API over the planner worker, which owns the Modus wasm module.
@@ -16,17 +21,25 @@ import { PlannerError } from './planner-error.js';
  * await client.init();                       // default database: mocap/manifest.json
  * await client.setScene(await (await fetch('scenes/obstacles.json')).json());
  * const { summary, motion, stride, frames } = await client.plan({ x: 9, z: 9 });
+ *
+ * Progress of `init` and `loadClips` (stages: fetching, parsing, loading graph, building
+ * graph, drawing pictures) goes to the client's `onProgress` and to the call's own one:
+ * @example
+ * const client = new PlannerClient({ onProgress: ({ stage, done, total }) => console.log(stage, done, total) });
  */
 export class PlannerClient {
   /**
    * @param {object} [options]
    * @param {Worker} [options.worker]  An existing planner worker (default: a new one).
+   * @param {ProgressCallback} [options.onProgress]  Gets the progress of every init / loadClips.
    */
-  constructor({ worker } = {}) {
+  constructor({ worker, onProgress } = {}) {
+    /** @type {ProgressCallback | undefined} may be set or replaced at any time */
+    this.onProgress = onProgress;
     /** @type {Worker} */
     this.worker = worker ?? new Worker(new URL('./worker/planner-worker.js', import.meta.url),
       { type: 'module', name: 'modus-planner' });
-    /** @type {Map<number, {resolve: Function, reject: Function}>} */
+    /** @type {Map<number, {resolve: Function, reject: Function, onProgress?: ProgressCallback}>} */
     this._pending = new Map();
     this._nextId = 1;
     /** @type {string | null} set once the worker itself has failed (e.g. its script did not load) */
@@ -43,14 +56,17 @@ export class PlannerClient {
   }
 
   /**
-   * Loads the default database (the manifest and the BVH files it lists) and builds the graph.
+   * Loads the default database (the manifest and the BVH files it lists) and its motion
+   * graph: from `graph.bin` next to the manifest when that file fits the clips, else built
+   * (`graphSource` in the result tells which).
    * @param {object} [options]
    * @param {string} [options.manifestUrl='mocap/manifest.json']  Resolved against the page URL.
+   * @param {ProgressCallback} [options.onProgress]  Progress of this call (besides the client's).
    * @returns {Promise<DatabaseInfo>}
    */
-  init({ manifestUrl = 'mocap/manifest.json' } = {}) {
+  init({ manifestUrl = 'mocap/manifest.json', onProgress } = {}) {
     // The worker resolves relative URLs against its own script, so send an absolute one.
-    return this._request(RequestType.INIT, { manifestUrl: new URL(manifestUrl, document.baseURI).href });
+    return this._request(RequestType.INIT, { manifestUrl: new URL(manifestUrl, document.baseURI).href }, onProgress);
   }
 
   /**
@@ -81,16 +97,18 @@ export class PlannerClient {
    * previous database stays in use. File objects are read as text here; their clip name
    * is the file name without extension.
    * @param {Iterable<File | ClipSource>} files
+   * @param {object} [options]
+   * @param {ProgressCallback} [options.onProgress]  Progress of this call (besides the client's).
    * @returns {Promise<DatabaseInfo>}
    */
-  async loadClips(files) {
+  async loadClips(files, { onProgress } = {}) {
     const clips = await Promise.all([...files].map(async (file) => {
       if (typeof File !== 'undefined' && file instanceof File) {
         return { name: file.name.replace(/\.bvh$/i, ''), text: await file.text() };
       }
       return file;
     }));
-    return this._request(RequestType.LOAD_CLIPS, { clips });
+    return this._request(RequestType.LOAD_CLIPS, { clips }, onProgress);
   }
 
   /** Stops the worker; pending calls reject. */
@@ -103,24 +121,45 @@ export class PlannerClient {
   /**
    * @param {string} type
    * @param {object} fields
+   * @param {ProgressCallback} [onProgress]
    * @returns {Promise<any>}
    */
-  _request(type, fields) {
+  _request(type, fields, onProgress) {
     if (this._broken) return Promise.reject(new PlannerError(this._broken));
     const id = this._nextId++;
     return new Promise((resolve, reject) => {
-      this._pending.set(id, { resolve, reject });
+      this._pending.set(id, { resolve, reject, onProgress });
       this.worker.postMessage({ id, type, ...fields });
     });
   }
 
-  /** @param {import('./worker/protocol.js').Response} message */
+  /** @param {import('./worker/protocol.js').Response | ProgressMessage} message */
   _onMessage(message) {
+    if (message?.type === 'progress') {
+      this._onProgress(/** @type {ProgressMessage} */ (message));
+      return;
+    }
     const pending = this._pending.get(message?.id);
     if (!pending) return;
     this._pending.delete(message.id);
     if (message.ok) pending.resolve(message.result);
     else pending.reject(new PlannerError(message.error?.message ?? 'unknown planner error', message.error?.summary));
+  }
+
+  /** @param {ProgressMessage} message */
+  _onProgress({ requestId, stage, done, total }) {
+    const pending = this._pending.get(requestId);
+    if (!pending) return; // a late message of a settled request
+    const progress = { stage: String(stage), done: Number(done), total: Number(total), requestId };
+    // A broken progress display must not break the request.
+    for (const callback of [pending.onProgress, this.onProgress]) {
+      if (typeof callback !== 'function') continue;
+      try {
+        callback(progress);
+      } catch (err) {
+        console.warn('planner progress callback failed:', err);
+      }
+    }
   }
 
   /** @param {string} message */

@@ -1,12 +1,12 @@
 // Browser test of the built page: serves web/dist with `vite preview`, drives it in headless
 // Chromium (playwright-core, system /usr/bin/chromium) and checks planning, playback,
-// rendering and error handling.
+// rendering, the graph pictures, load progress and error handling.
 //
 // Needs: `npm run build` done (web/dist, which includes generated/modus.*, public/mocap and
 // public/scenes). Run: `npm run test:browser` in web/. Writes <repo>/build/browser/demo.png.
 import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync, mkdirSync, writeFileSync, readdirSync } from 'node:fs';
+import { existsSync, mkdirSync, readdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -91,7 +91,32 @@ describe('Modus page in headless Chromium', { timeout: 120_000 }, () => {
     assert.equal(summary.collisions, 0, 'planned motion collides');
     assert.ok(summary.frames > 0, 'planned motion has no frames');
     assert.equal(await waitForStatus('playing', 5_000), 'playing');
+    const shown = await page.locator('#summary').textContent();
+    assert.match(shown, /Deformed steps\s*\d+/, 'no deformed steps in the summary');
+    assert.match(shown, /Foot slide \(plan \/ source\)\s*\d+\.\d+ \/ \d+\.\d+ m\/s/, 'no foot slide in the summary');
     return summary;
+  }
+
+  /** The pictures panel holds the three graph pictures, all loaded as images. */
+  async function assertPictures() {
+    await page.waitForFunction(() => {
+      const imgs = [...document.querySelectorAll('#pictures img')];
+      return imgs.length === 3 && imgs.every((img) => img.complete);
+    }, null, { timeout: 10_000 });
+    const pictures = await page.$$eval('#pictures .thumb', (thumbs) => thumbs.map((t) => ({
+      key: t.dataset.picture,
+      caption: t.textContent.trim(),
+      width: t.querySelector('img').naturalWidth,
+      scheme: new URL(t.querySelector('img').src).protocol,
+    })));
+    assert.deepEqual(pictures.map((p) => p.key), ['deformation_fan', 'foot_drift', 'graph']);
+    assert.deepEqual(pictures.map((p) => p.caption),
+      ['Deformation fan (Fig. 5)', 'Heel and toe drift (Fig. 4)', 'Motion graph']);
+    for (const p of pictures) {
+      assert.ok(p.width > 0, `picture ${p.key} did not load`);
+      assert.ok(p.scheme === 'blob:' || p.scheme === 'data:', `picture ${p.key} is a ${p.scheme} URL`);
+    }
+    assert.equal(await page.locator('#pictures svg').count(), 0, 'SVG markup put into the page');
   }
 
   before(async () => {
@@ -128,7 +153,47 @@ describe('Modus page in headless Chromium', { timeout: 120_000 }, () => {
   test('starts up: status becomes ready', async () => {
     assert.equal(await waitForStatus('ready', STARTUP_MS), 'ready');
     assert.equal(await page.evaluate(() => window.crossOriginIsolated), true, 'COOP/COEP headers missing');
-    assert.deepEqual(await page.evaluate(() => window.modus.scenes), ['corridor', 'obstacles']);
+    // Every scene the build put in public/scenes/ is offered.
+    const shipped = JSON.parse(readFileSync(new URL('../public/scenes/index.json', import.meta.url), 'utf8'));
+    assert.deepEqual(await page.evaluate(() => window.modus.scenes), shipped);
+  });
+
+  test('start-up reports progress and loads the graph from the graph file', async () => {
+    const log = await page.evaluate(() => window.modus.progressLog);
+    assert.ok(log.length > 0, 'no progress message reached the page during start-up');
+    const stages = new Set(log.map((p) => p.stage));
+    for (const stage of ['fetching', 'parsing', 'drawing pictures']) assert.ok(stages.has(stage), `no "${stage}" progress`);
+    for (const p of log) assert.ok(p.done >= 0 && p.done <= p.total, `bad progress ${JSON.stringify(p)}`);
+    assert.ok(await page.locator('#progress').isHidden(), 'progress bar still shown when ready');
+
+    const database = await page.evaluate(() => window.modus.database);
+    const hasFile = existsSync(join(distDir, 'mocap', 'graph.bin'));
+    assert.equal(database.graphSource, hasFile ? 'file' : 'built', `graph file ${hasFile ? 'present' : 'absent'}`);
+    assert.equal(database.graphFileError, undefined, `graph file not used: ${database.graphFileError}`);
+    assert.ok(stages.has(hasFile ? 'loading graph' : 'building graph'));
+    assert.match(await page.locator('#database').textContent(),
+      hasFile ? /loaded from graph file in [\d,]+ ms/ : /built in [\d,]+ ms/);
+  });
+
+  test('graph pictures: three images that load; a click enlarges one, Esc closes it', async () => {
+    await assertPictures();
+    await page.locator('#pictures .thumb').nth(2).click();
+    const viewer = page.locator('#picture-viewer');
+    await viewer.waitFor({ state: 'visible', timeout: 5_000 });
+    await page.waitForFunction(() => {
+      const img = document.getElementById('picture-viewer-image');
+      return img.complete && img.naturalWidth > 0;
+    }, null, { timeout: 5_000 });
+    assert.equal(await page.locator('#picture-viewer-caption').textContent(), 'Motion graph');
+    const size = await page.locator('#picture-viewer-image').boundingBox();
+    assert.ok(size.width > 400, `enlarged picture is ${size.width} px wide`);
+    await page.keyboard.press('Escape');
+    await viewer.waitFor({ state: 'hidden', timeout: 5_000 });
+    await page.locator('#pictures .thumb').first().click();
+    await viewer.waitFor({ state: 'visible', timeout: 5_000 });
+    await viewer.click({ position: { x: 5, y: 5 } });
+    await viewer.waitFor({ state: 'hidden', timeout: 5_000 });
+    assert.equal(await status(), 'ready');
   });
 
   test('corridor: plans to the scene goal and plays', async () => {
@@ -206,12 +271,44 @@ describe('Modus page in headless Chromium', { timeout: 120_000 }, () => {
     const mocapDir = join(distDir, 'mocap');
     const files = readdirSync(mocapDir).filter((f) => f.endsWith('.bvh')).map((f) => join(mocapDir, f));
     assert.ok(files.length > 0, `no .bvh files in ${mocapDir}`);
+    const logged = await page.evaluate(() => window.modus.progressLog.length);
     await page.setInputFiles('#bvh-input', files);
     assert.equal(await waitForStatus('ready', STARTUP_MS), 'ready');
-    assert.match(await page.locator('#database').textContent(), new RegExp(`${files.length} files`));
+    assert.match(await page.locator('#database').textContent(), new RegExp(`${files.length} files.*built in [\\d,]+ ms`));
+    assert.equal(await page.evaluate(() => window.modus.database.graphSource), 'built', 'picked files must build the graph');
+    const stages = await page.evaluate((n) => window.modus.progressLog.slice(n).map((p) => p.stage), logged);
+    assert.ok(stages.includes('building graph'), `loadClips progress: ${stages.join(', ')}`);
+    await assertPictures();
 
     const scene = await sceneJson('obstacles');
     await assertPlansAndPlays(...scene.goal.position);
+  });
+
+  test('Default with a stale graph file builds the graph; with the real file it loads it', async () => {
+    const route = '**/mocap/graph.bin';
+    // The context's routes also see the worker's requests.
+    await page.context().route(route, (r) => r.fulfill({
+      status: 200,
+      contentType: 'application/octet-stream',
+      headers: { 'Cross-Origin-Resource-Policy': 'same-origin' },
+      body: Buffer.from('not a graph file'),
+    }));
+    try {
+      await page.locator('#default-db').click();
+      assert.equal(await waitForStatus('ready', STARTUP_MS), 'ready');
+      const database = await page.evaluate(() => window.modus.database);
+      assert.equal(database.graphSource, 'built');
+      assert.match(database.graphFileError ?? '', /graph file/);
+      assert.match(await page.locator('#database').textContent(), /cmu69: .*built in [\d,]+ ms.*Graph file not used/);
+    } finally {
+      await page.context().unroute(route);
+    }
+    await assertPictures();
+
+    await page.locator('#default-db').click();
+    assert.equal(await waitForStatus('ready', STARTUP_MS), 'ready');
+    const hasFile = existsSync(join(distDir, 'mocap', 'graph.bin'));
+    assert.equal(await page.evaluate(() => window.modus.database.graphSource), hasFile ? 'file' : 'built');
   });
 
   test('no console errors and no page errors', () => {

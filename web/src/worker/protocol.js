@@ -6,6 +6,13 @@
 //   page → worker   { id, type: 'init' | 'setScene' | 'plan' | 'loadClips', ...fields }
 //   worker → page   { id, ok: true, result }   or   { id, ok: false, error }
 //
+// While a long request runs (`init`, `loadClips`) the worker also posts any number of
+// progress messages for it, before its response (see ProgressMessage below):
+//
+//   worker → page   { type: 'progress', requestId, stage, done, total }
+//
+// Responses never carry `type`; progress messages never carry `id`.
+//
 // Requests are handled in the order they arrive (the worker queues them), so a `plan`
 // sent after a `setScene` always sees that scene.
 //
@@ -25,6 +32,36 @@ export const RequestType = Object.freeze({
 });
 
 /**
+ * Stages named in progress messages, in the order they happen. `init` goes through all of
+ * them (LOADING_GRAPH when a graph file is there, then BUILDING_GRAPH only if that file did
+ * not fit); `loadClips` skips FETCHING and LOADING_GRAPH (picked files always build).
+ */
+export const ProgressStage = Object.freeze({
+  /** Fetching the manifest, then its clips and the graph file; done/total count files. */
+  FETCHING: 'fetching',
+  /** Parsing the BVH clips (planner.addClip); done/total count clips. */
+  PARSING: 'parsing',
+  /** Loading the prebuilt graph file (planner.loadGraph); one step (0 of 1, then 1 of 1). */
+  LOADING_GRAPH: 'loading graph',
+  /** Building the motion graph (planner.buildGraph); one step. */
+  BUILDING_GRAPH: 'building graph',
+  /** Drawing the graph pictures (planner.graphPlots); one step. */
+  DRAWING: 'drawing pictures',
+});
+
+/**
+ * Progress of a running `init` or `loadClips` request. `done` of `total` units of `stage`
+ * are finished (0 ≤ done ≤ total); a stage's first message has done 0, its last done = total.
+ * Single-step stages (total 1) cannot report anything in between.
+ * @typedef {object} ProgressMessage
+ * @property {'progress'} type
+ * @property {number} requestId   `id` of the request this is about.
+ * @property {string} stage       One of ProgressStage.
+ * @property {number} done
+ * @property {number} total
+ */
+
+/**
  * One BVH clip of a database.
  * @typedef {object} ClipSource
  * @property {string} name        Clip name (usually the file name without extension).
@@ -36,7 +73,9 @@ export const RequestType = Object.freeze({
  */
 
 /**
- * Load the default database: fetch the manifest and its BVH files, build the motion graph.
+ * Load the default database: fetch the manifest and its BVH files, and load the motion graph
+ * from `graph.bin` next to the manifest (made by `modus graph --out`); when that file is
+ * missing or does not fit the clips (other version, other data, corrupt), build the graph.
  * @typedef {object} InitRequest
  * @property {number} id
  * @property {'init'} type
@@ -63,7 +102,7 @@ export const RequestType = Object.freeze({
  */
 
 /**
- * Replace the database with these clips and rebuild the graph. If any clip fails to load
+ * Replace the database with these clips and build the graph (never from a graph file). If any clip fails to load
  * or the graph fails to build, the previous database stays in use.
  * @typedef {object} LoadClipsRequest
  * @property {number} id
@@ -84,7 +123,13 @@ export const RequestType = Object.freeze({
 /**
  * Result of `init` and `loadClips`: what the page needs to show the character.
  * @typedef {object} DatabaseInfo
- * @property {object} graph               GraphSummary from buildGraph() (clips, frames, fps, nodes, edges, build_ms, …).
+ * @property {object} graph               GraphSummary from loadGraph() or buildGraph() (clips, frames, fps, nodes,
+ *                                        edges, build_ms, …).
+ * @property {'file' | 'built'} graphSource  'file': loaded from graph.bin; 'built': built from the clips.
+ * @property {number} graphMs             Wall time of that load or build in the worker, ms.
+ * @property {string} [graphFileError]    Set when a graph file was there but not used (why: the module's message).
+ * @property {GraphPlots | null} plots    The graph pictures, null when the module could not draw them.
+ * @property {string} [plotsError]        Why `plots` is null.
  * @property {SkeletonJoint[]} joints     Skeleton joints; bone k of the motion is joints[k].
  * @property {ArrayBuffer} mannequin      GLB bytes of the skinned mannequin (a copy).
  * @property {string[]} clipNames         Names of the clips in the database.
@@ -92,10 +137,20 @@ export const RequestType = Object.freeze({
  */
 
 /**
+ * Pictures of the motion graph (planner.graphPlots()): standalone SVG documents (text). Show
+ * them as images (data: or blob: URLs), never as markup in the page.
+ * @typedef {object} GraphPlots
+ * @property {string} deformation_fan  The paper's Figure 5: a clip's deformed variants.
+ * @property {string} foot_drift       The paper's Figure 4: heel and toe drift.
+ * @property {string} graph            The motion graph itself.
+ */
+
+/**
  * Result of `plan`.
  * @typedef {object} PlanResult
  * @property {object} summary         PlanSummary from the module (success, frames, duration_s, plan_ms,
- *                                    goal_error_m, collisions, modes, …).
+ *                                    goal_error_m, collisions, modes, deformed_steps, foot_slide_mps,
+ *                                    source_foot_slide_mps, tree_nodes, …).
  * @property {Float32Array} motion    frames × stride floats: root position (3) + joint quaternions (4 × joints, x y z w).
  * @property {number} stride          Floats per frame.
  * @property {number} frames          Number of frames.
