@@ -4,6 +4,7 @@
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "modus/graph_plots.hpp"
@@ -69,6 +70,19 @@ class Planner {
     }
   }
   std::string plan(double goal_x, double goal_z, double seed, double time_limit_s) {
+    const std::string started = planBegin(goal_x, goal_z, seed, time_limit_s);
+    if (!started.empty()) return started;
+    try {
+      session_.continue_plan(std::numeric_limits<double>::infinity());
+      copy_motion();
+      return modus::plan_summary_json(session_).dump();
+    } catch (const std::exception& e) {
+      return error_json(e.what());
+    }
+  }
+  // Sliced planning, so that the worker can take a Cancel between slices: begin, then call
+  // planContinue(sliceMs) until its JSON has "done": true (then it is the plan summary).
+  std::string planBegin(double goal_x, double goal_z, double seed, double time_limit_s) {
     try {
       modus::PlanRequest request;
       request.goal_x = goal_x;
@@ -76,24 +90,36 @@ class Planner {
       request.goal_radius = session_.scene().goal_radius;
       request.seed = static_cast<uint64_t>(seed);
       request.time_limit_s = time_limit_s;
-      const modus::PlanOutcome& o = session_.plan(request);
-      motion_.clear();
-      path_.clear();
-      const modus::Motion& m = o.synthesized.motion;
-      for (int f = 0; f < m.frames(); ++f) {
-        const modus::Vec3& p = m.root_positions[f];
-        motion_.insert(motion_.end(), {float(p.x()), float(p.y()), float(p.z())});
-        for (int j = 0; j < m.joint_count; ++j) {
-          const modus::Quat& q = m.pose(f)[j];
-          motion_.insert(motion_.end(), {float(q.x()), float(q.y()), float(q.z()), float(q.w())});
-        }
-        path_.insert(path_.end(), {float(p.x()), float(p.z())});
-      }
-      return modus::plan_summary_json(session_).dump();
+      session_.begin_plan(request);
+      return "";
     } catch (const std::exception& e) {
       return error_json(e.what());
     }
   }
+  std::string planContinue(double slice_ms) {
+    try {
+      if (!session_.planning()) return error_json("no plan under way: call planBegin first");
+      if (!session_.continue_plan(slice_ms)) {
+        const modus::PlanProgress p = session_.plan_progress();
+        return nlohmann::json{{"done", false},
+                              {"expansions", p.expansions},
+                              {"frontier", p.frontier},
+                              {"best_distance_m", modus::round_to(p.best_distance_m, 4)},
+                              {"elapsed_ms", modus::round_to(p.elapsed_ms, 1)},
+                              {"solutions", p.solutions}}
+            .dump();
+      }
+      copy_motion();
+      nlohmann::json summary = modus::plan_summary_json(session_);
+      summary["done"] = true;
+      return summary.dump();
+    } catch (const std::exception& e) {
+      return error_json(e.what());
+    }
+  }
+  void planCancel() { session_.cancel_plan(); }
+  // The last plan's search tree (paper Figure 3), JSON as `modus plan --tree-out` writes.
+  std::string searchTree() const { return modus::search_tree_json(session_).dump(); }
   std::string skeletonJson() const {
     nlohmann::json joints = nlohmann::json::array();
     for (const modus::Joint& j : session_.database().skeleton.joints)
@@ -113,6 +139,22 @@ class Planner {
   }
 
  private:
+  // The motion and path of the last plan, as the page reads them.
+  void copy_motion() {
+    motion_.clear();
+    path_.clear();
+    const modus::Motion& m = session_.last_plan().synthesized.motion;
+    for (int f = 0; f < m.frames(); ++f) {
+      const modus::Vec3& p = m.root_positions[f];
+      motion_.insert(motion_.end(), {float(p.x()), float(p.y()), float(p.z())});
+      for (int j = 0; j < m.joint_count; ++j) {
+        const modus::Quat& q = m.pose(f)[j];
+        motion_.insert(motion_.end(), {float(q.x()), float(q.y()), float(q.z()), float(q.w())});
+      }
+      path_.insert(path_.end(), {float(p.x()), float(p.z())});
+    }
+  }
+
   modus::PlanningSession session_;
   std::vector<float> motion_, path_;
   std::vector<uint8_t> body_glb_;
@@ -130,6 +172,10 @@ EMSCRIPTEN_BINDINGS(modus) {
       .function("graphPlots", &Planner::graphPlots)
       .function("setScene", &Planner::setScene)
       .function("plan", &Planner::plan)
+      .function("planBegin", &Planner::planBegin)
+      .function("planContinue", &Planner::planContinue)
+      .function("planCancel", &Planner::planCancel)
+      .function("searchTree", &Planner::searchTree)
       .function("skeletonJson", &Planner::skeletonJson)
       .function("motionFps", &Planner::motionFps)
       .function("motionFrames", &Planner::motionFrames)

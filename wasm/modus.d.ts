@@ -50,8 +50,19 @@ export declare class Planner {
   graphPlots(): string;
   /** Sets the scene (JSON text, format in README). Returns "" or an error naming the field. */
   setScene(sceneJson: string): string;
-  /** Plans from the scene's start to (goalX, goalZ) (metres). Returns PlanSummary JSON. */
+  /** Plans from the scene's start to (goalX, goalZ) (metres) in one call. Returns PlanSummary JSON
+   *  (now also: culled_nodes, frontier_max, skill_calls, solutions, mode_frames, deformed_steps). */
   plan(goalX: number, goalZ: number, seed: number, timeLimitS: number): string;
+  /** Sliced planning: planBegin returns "" or {"error"}; then call planContinue(sliceMs) until
+   *  its JSON has done: true (it is then the PlanSummary plus done); before that it is
+   *  PlanProgress {done: false, expansions, frontier, best_distance_m, elapsed_ms, solutions}.
+   *  planCancel() makes the next planContinue finish with reason "cancelled". */
+  planBegin(goalX: number, goalZ: number, seed: number, timeLimitS: number): string;
+  planContinue(sliceMs: number): string;
+  planCancel(): void;
+  /** The last plan's search tree: {nodes: [{parent, mode, skill, from: [x, z], to: [x, z]}],
+   *  solution_path: [[x, z], ...], solutions}; parent -1 is the start (paper Figure 3). */
+  searchTree(): string;
   /** {"joints": SkeletonJoint[]} of the database skeleton, metres. */
   skeletonJson(): string;
   /** Frames per second of the planned motion (60). */

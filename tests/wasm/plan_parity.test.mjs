@@ -83,3 +83,37 @@ test('the mannequin is a GLB with one node per joint', async () => {
   assert.equal(gltf.skins[0].joints.length, joints.length);
   assert.deepEqual(gltf.nodes.slice(0, joints.length).map((n) => n.name), joints.map((j) => j.name));
 });
+
+test('sliced planning reports progress, honours cancel, and exports the search tree', async () => {
+  const { planner } = await loadPlanner();
+  const scene = JSON.parse(readFileSync(path.join(root, 'assets/scenes/obstacles.json'), 'utf8'));
+  // A pen round the goal with a slit too narrow for the body: the search never succeeds.
+  scene.walls = [[[8.2, 8.2], [9.8, 8.2]], [[9.8, 8.2], [9.8, 8.45]], [[9.8, 8.85], [9.8, 9.8]], [[9.8, 9.8], [8.2, 9.8]], [[8.2, 9.8], [8.2, 8.2]]]
+    .map(([from, to]) => ({ from, to }));
+  assert.equal(planner.setScene(JSON.stringify(scene)), '');
+  assert.equal(planner.planBegin(9, 9, 1, 60), '');
+  let slices = 0;
+  let last;
+  let cancelledAt = 0;
+  for (;;) {
+    last = JSON.parse(planner.planContinue(20));
+    assert.equal(last.error, undefined, last.error);
+    if (last.done) break;
+    slices++;
+    assert.ok(last.expansions > 0);
+    if (slices === 5) {
+      planner.planCancel();
+      cancelledAt = performance.now();
+    }
+  }
+  assert.equal(slices, 5);
+  assert.equal(last.success, false);
+  assert.equal(last.reason, 'cancelled');
+  assert.ok(performance.now() - cancelledAt < 50);
+  const tree = JSON.parse(planner.searchTree());
+  assert.ok(tree.nodes.length > 100);
+  assert.ok(tree.nodes.every((n) => n.parent >= -1 && n.parent < tree.nodes.length && n.skill === 'locomotion'));
+  // The module keeps working after a cancel.
+  assert.equal(planner.setScene(readFileSync(path.join(root, 'assets/scenes/obstacles.json'), 'utf8')), '');
+  assert.equal(JSON.parse(planner.plan(9, 9, 1, 10)).success, true);
+});
