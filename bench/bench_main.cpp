@@ -45,10 +45,11 @@ int main(int argc, char** argv) {
                         {"runs", runs},
                         {"graph_build_ms", median(build)},
                         {"nodes", session.graph().nodes.size()}};
-  for (const char* name : {"corridor", "obstacles"}) {
+  // Plan times over seeds 1..runs: the search alone (plan_ms) and with synthesis and checks.
+  auto measure = [&](const char* name, bool deformations, int cull_max) {
     const std::string path = root + "/assets/scenes/" + name + ".json";
     session.set_scene(modus::parse_scene_json(read_text(path), path));
-    std::vector<double> times, search;
+    std::vector<double> times, search, expansions;
     int solved = 0;
     for (int seed = 1; seed <= runs; ++seed) {
       modus::PlanRequest r;
@@ -56,16 +57,37 @@ int main(int argc, char** argv) {
       r.goal_z = session.scene().goal_z;
       r.goal_radius = session.scene().goal_radius;
       r.seed = static_cast<uint64_t>(seed);
+      r.use_deformations = deformations;
+      r.cull_max_nodes = cull_max;
       const auto t0 = std::chrono::steady_clock::now();
       const modus::PlanOutcome& o = session.plan(r);
       times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      solved += o.result.success;
+      solved += o.result.success && o.collisions.frames_in_collision == 0;
       search.push_back(o.result.plan_ms);
+      expansions.push_back(static_cast<double>(o.result.expansions));
     }
-    out["plan_ms"][name] = median(search);
-    out["plan_total_ms"][name] = median(times);
-    out["success_rate"][name] = static_cast<double>(solved) / runs;
+    return nlohmann::json{{"plan_ms", median(search)},
+                          {"plan_total_ms", median(times)},
+                          {"expansions", median(expansions)},
+                          {"success_rate", static_cast<double>(solved) / runs}};
+  };
+  const int cull_default = modus::PlanRequest{}.cull_max_nodes;
+  for (const char* name : {"corridor", "obstacles", "narrow"}) {
+    const nlohmann::json m = measure(name, true, cull_default);
+    out["plan_ms"][name] = m["plan_ms"];
+    out["plan_total_ms"][name] = m["plan_total_ms"];
+    out["success_rate"][name] = m["success_rate"];
   }
+  // Ablation: deformations and grid culling on and off (paper 3.1 and 4.1).
+  for (const char* name : {"narrow", "tight", "obstacles"})
+    for (bool deformations : {true, false})
+      for (int cull : {cull_default, 0}) {
+        nlohmann::json m = measure(name, deformations, cull);
+        m["scene"] = name;
+        m["deformations"] = deformations;
+        m["culling"] = cull > 0;
+        out["ablation"].push_back(m);
+      }
   std::cout << out.dump() << "\n";
   return 0;
 }

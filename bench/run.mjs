@@ -30,7 +30,7 @@ for (let i = 0; i < runs; i++) {
   build.push(performance.now() - t0);
 }
 const wasm = { platform: 'wasm (node)', runs, graph_build_ms: median(build), plan_ms: {}, plan_total_ms: {}, success_rate: {} };
-for (const name of ['corridor', 'obstacles']) {
+for (const name of ['corridor', 'obstacles', 'narrow']) {
   const text = readFileSync(path.join(root, 'assets/scenes', `${name}.json`), 'utf8');
   planner.setScene(text);
   const [gx, gz] = JSON.parse(text).goal.position;
@@ -58,9 +58,12 @@ const report = {
   wasm_over_native: { graph_build: round(wasm.graph_build_ms / native.graph_build_ms), ...Object.fromEntries(Object.entries(ratio).map(([k, v]) => [`plan_${k}`, round(v)])) },
   targets: {
     obstacles_plan_native_ms_max: 30,
+    narrow_plan_native_ms_max: 100,
+    graph_build_native_ms_max: 300,
     wasm_over_native_max: 1.5,
     wasm_heap_mb_max: 64,
-    met: native.plan_ms.obstacles <= 30 && Object.values(ratio).every((r) => r <= 1.5) && wasm.heap_mb <= 64,
+    met: native.plan_ms.obstacles <= 30 && native.plan_ms.narrow <= 100 && native.graph_build_ms <= 300 &&
+      Object.values(ratio).every((r) => r <= 1.5) && wasm.heap_mb <= 64,
   },
 };
 console.log(JSON.stringify(report, null, 2));
