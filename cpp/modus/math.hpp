@@ -14,11 +14,14 @@ constexpr double kPi = 3.14159265358979323846;
 inline double deg_to_rad(double d) { return d * kPi / 180.0; }
 inline double rad_to_deg(double r) { return r * 180.0 / kPi; }
 
-// Wraps an angle to (-pi, pi].
+// Wraps an angle to (-pi, pi]. Angles here are sums of a few wrapped ones, so a loop beats
+// fmod (slow in WebAssembly's libc) and gives the same bits everywhere.
 inline double wrap_angle(double a) {
-  a = std::fmod(a + kPi, 2.0 * kPi);
-  if (a <= 0.0) a += 2.0 * kPi;
-  return a - kPi;
+  if (!std::isfinite(a)) return a;
+  if (a > 64.0 || a < -64.0) a = std::fmod(a, 2.0 * kPi);
+  while (a > kPi) a -= 2.0 * kPi;
+  while (a <= -kPi) a += 2.0 * kPi;
+  return a;
 }
 
 // Length of a vector on the floor plan. sqrt, unlike std::hypot, is exact in IEEE arithmetic
