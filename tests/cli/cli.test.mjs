@@ -170,3 +170,37 @@ test('graph --json reports deformations, and --plot draws the pictures', () => {
     assert.ok((svg.match(/<(polyline|circle|path) /g) ?? []).length > 10, name);
   }
 });
+
+test('plan reports the search: solutions, tree, culling, modes, progress', () => {
+  const treeFile = path.join(tmp, 'tree.json');
+  let r = run('plan', scene('narrow'), '--json', '--solutions', '3', '--tree-out', treeFile);
+  assert.equal(r.code, 0, r.err);
+  const p = r.json();
+  for (const key of ['solutions', 'tree_nodes', 'culled_nodes', 'frontier_max', 'mode_frames', 'skill_calls', 'deformed_steps'])
+    assert.ok(key in p, key);
+  assert.equal(p.solutions, 3);
+  assert.equal(p.mode_frames.locomotion, p.frames - 1);
+  const tree = JSON.parse(readFileSync(treeFile, 'utf8'));
+  assert.equal(tree.nodes.length, p.tree_nodes - 1);
+  assert.ok(tree.nodes.every((n) => n.parent >= -1 && n.parent < tree.nodes.length && n.mode === 'locomotion'));
+  assert.ok(tree.solution_path.length > 5);
+
+  r = run('plan', scene('narrow'), '--json', '--no-deformations');
+  assert.equal(r.code, 0, r.err);
+  assert.equal(r.json().deformed_steps, 0);
+
+  // A goal behind a slit too narrow for the body: progress lines while it searches.
+  const pen = JSON.parse(readFileSync(scene('obstacles'), 'utf8'));
+  pen.walls = [[[8.2, 8.2], [9.8, 8.2]], [[9.8, 8.2], [9.8, 8.45]], [[9.8, 8.85], [9.8, 9.8]], [[9.8, 9.8], [8.2, 9.8]], [[8.2, 9.8], [8.2, 8.2]]]
+    .map(([from, to]) => ({ from, to }));
+  const slit = writeTemp('slit.json', JSON.stringify(pen));
+  r = run('plan', slit, '--json', '--progress', '--time-limit', '0.6');
+  assert.equal(r.code, 1);
+  const lines = r.err.split('\n').filter((l) => l.startsWith('progress: '));
+  assert.ok(lines.length >= 2, r.err);
+  assert.match(lines[0], /progress: \d+ expansions, frontier \d+, [\d.]+ m from the goal, 0 solutions, \d+ ms/);
+  // A small cap per floor cell culls, and ends the hopeless search sooner.
+  const capped = run('plan', slit, '--json', '--time-limit', '0.6', '--cull-max', '5').json();
+  assert.ok(capped.culled_nodes > 0);
+  assert.ok(capped.expansions < r.json().expansions);
+});
