@@ -13,6 +13,7 @@
 #include "modus/planning_session.hpp"
 #include "modus/report_json.hpp"
 #include "modus/scene_json.hpp"
+#include "modus/task_json.hpp"
 
 namespace {
 
@@ -64,6 +65,7 @@ class Planner {
   std::string setScene(const std::string& json) {
     try {
       session_.set_scene(modus::parse_scene_json(json, "scene"));
+      session_.set_task(modus::parse_task_json(json, "scene", modus::PlanningSession::skill_names()));
       return "";
     } catch (const std::exception& e) {
       return e.what();

@@ -21,6 +21,7 @@
 #include "modus/planning_session.hpp"
 #include "modus/report_json.hpp"
 #include "modus/scene_json.hpp"
+#include "modus/task_json.hpp"
 
 #ifndef MODUS_SOURCE_DIR
 #define MODUS_SOURCE_DIR "."
@@ -148,6 +149,7 @@ int command_plan(const Arguments& args) {
   load_database(session, args, args.has("json"));
   make_graph(session, args);
   session.set_scene(scene);
+  session.set_task(modus::parse_task_json(read_file(scene_path), scene_path, modus::PlanningSession::skill_names()));
 
   modus::PlanRequest request;
   request.seed = static_cast<uint64_t>(args.number("seed", 1, 0, 9e15));

@@ -60,6 +60,12 @@ class PlanningSession {
   bool planning() const { return search_ != nullptr; }
   PlanProgress plan_progress() const;
   const Task& task() const { return task_; }
+  void set_task(const Task& task) {
+    search_.reset();
+    task_ = task;
+  }
+  // The names of the skills this session plans with (Sigma).
+  static std::vector<std::string> skill_names() { return {"locomotion"}; }
 
   const Database& database() const { return db_; }
   const MotionGraph& graph() const { return graph_; }
