@@ -65,7 +65,7 @@ class Planner {
   std::string setScene(const std::string& json) {
     try {
       session_.set_scene(modus::parse_scene_json(json, "scene"));
-      session_.set_task(modus::parse_task_json(json, "scene", modus::PlanningSession::skill_names()));
+      session_.set_task(modus::parse_task_json(json, "scene", session_.skill_names()));
       return "";
     } catch (const std::exception& e) {
       return e.what();

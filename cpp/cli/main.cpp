@@ -149,7 +149,7 @@ int command_plan(const Arguments& args) {
   load_database(session, args, args.has("json"));
   make_graph(session, args);
   session.set_scene(scene);
-  session.set_task(modus::parse_task_json(read_file(scene_path), scene_path, modus::PlanningSession::skill_names()));
+  session.set_task(modus::parse_task_json(read_file(scene_path), scene_path, session.skill_names()));
 
   modus::PlanRequest request;
   request.seed = static_cast<uint64_t>(args.number("seed", 1, 0, 9e15));

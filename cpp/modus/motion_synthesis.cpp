@@ -43,6 +43,7 @@ SynthesizedMotion synthesize_plan(const Database& db, const MotionGraph& graph, 
   }
   for (size_t s = 0; s < plan.steps.size(); ++s) {
     const PlanStep& step = plan.steps[s];
+    if (step.superimposed || step.edge < 0) continue;  // layers are laid on afterwards, by their skills
     const GraphEdge& edge = graph.edges[step.edge];
     const Segment& seg = graph.segments[edge.segment];
     const GraphNode& from = graph.nodes[edge.from];
@@ -78,6 +79,19 @@ SynthesizedMotion synthesize_plan(const Database& db, const MotionGraph& graph, 
     }
   }
   return out;
+}
+
+bool superimposed_range(const SynthesizedMotion& m, const PlanResult& plan, int s, int& first, int& last) {
+  int base = s - 1;
+  while (base >= 0 && plan.steps[base].superimposed) --base;
+  if (base < 0) return false;
+  first = -1;
+  for (int f = 0; f < static_cast<int>(m.step_of_frame.size()); ++f)
+    if (m.step_of_frame[f] == base) {
+      if (first < 0) first = f;
+      last = f;
+    }
+  return first >= 0;
 }
 
 }  // namespace modus

@@ -16,7 +16,13 @@ struct SynthesizedMotion {
   std::vector<int> step_of_frame;  // which plan step made each frame (-1 for the first frame)
 };
 
+// Appends the locomotion steps; superimposed steps are left to their skills (see
+// superimposed_range).
 SynthesizedMotion synthesize_plan(const Database& db, const MotionGraph& graph, const PlanResult& plan,
                                   const GroundPose& start);
+
+// Frames [first, last] of the appended step a superimposed step `s` lies on (the nearest
+// appended step before it), or false when there is none.
+bool superimposed_range(const SynthesizedMotion& motion, const PlanResult& plan, int s, int& first, int& last);
 
 }  // namespace modus

@@ -212,6 +212,7 @@ bool MultimodalSearch::run(double slice_ms) {
         s.any_child = true;
         x.step.skill = k;
         x.step.mode = s.task.skills[k].to_mode;
+        x.step.superimposed = skill->composition() == Composition::Superimpose;
         result.best_distance_m = std::min(result.best_distance_m, x.closest_m);
         if (x.step.mode == s.task.goal_mode && x.goal_frames >= 0) {
           if (best_goal < 0 || x.cost < s.children[best_goal].cost) best_goal = static_cast<int>(c);

@@ -49,12 +49,14 @@ struct PlanRequest {
 
 // One partial motion of a plan, produced by one skill.
 struct PlanStep {
-  int skill = 0;      // index into the planner's skill set
-  int mode = 0;       // the mode the step leads to
-  int edge = -1;      // locomotion: graph edge taken
-  int variant = 0;    // locomotion: 0 the original segment, k > 0 its deformation k - 1
-  GroundPose origin;  // world ground pose of the step's first frame (a transition's entry included)
-  int frames = 0;     // frames the step adds (the last locomotion step may stop early)
+  int skill = 0;              // index into the planner's skill set
+  int mode = 0;               // the mode the step leads to
+  int edge = -1;              // locomotion: graph edge taken
+  int variant = 0;            // locomotion: 0 the original segment, k > 0 its deformation k - 1
+  GroundPose origin;          // world ground pose of the step's first frame (a transition's entry included)
+  int frames = 0;             // frames the step adds (the last locomotion step may stop early)
+  bool superimposed = false;  // laid over the previous appended step instead of adding frames
+  int payload = -1;           // the skill's own reference to what it planned (non-locomotion skills)
 };
 
 // The search tree, for pictures (paper Figure 3): ground projections at both ends of every

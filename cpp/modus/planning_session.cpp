@@ -60,8 +60,12 @@ void PlanningSession::begin_plan(PlanRequest request) {
   request.start = scene_.start;
   request_ = std::move(request);
   outcome_ = PlanOutcome{};
-  locomotion_ = std::make_unique<LocomotionSkill>(graph_, scene_, request_);
-  search_ = std::make_unique<MultimodalSearch>(std::vector<Skill*>{locomotion_.get()}, task_, graph_, scene_, request_);
+  skills_.clear();
+  skills_.push_back(std::make_unique<LocomotionSkill>(graph_, scene_, request_));
+  for (const auto& [name, make] : factories_) skills_.push_back(make(*this, request_));
+  std::vector<Skill*> sigma;
+  for (const auto& s : skills_) sigma.push_back(s.get());
+  search_ = std::make_unique<MultimodalSearch>(sigma, task_, graph_, scene_, request_);
 }
 
 bool PlanningSession::continue_plan(double slice_ms) {
@@ -84,19 +88,34 @@ void PlanningSession::finish_plan() {
   if (!outcome_.result.success) return;
   outcome_.synthesized = synthesize_plan(db_, graph_, outcome_.result, scene_.start);
   lock_feet(db_.skeleton, meter_, outcome_.synthesized.motion);
+  // Layers (arm motions on top of walking) go on after the feet are locked.
+  for (size_t s = 0; s < outcome_.result.steps.size(); ++s) {
+    const PlanStep& step = outcome_.result.steps[s];
+    int first = 0, last = 0;
+    if (!step.superimposed ||
+        !superimposed_range(outcome_.synthesized, outcome_.result, static_cast<int>(s), first, last))
+      continue;
+    for (const auto& skill : skills_)
+      if (skill->name() == task_.skills[step.skill].skill)
+        skill->superimpose(step, outcome_.synthesized.motion, first, last);
+  }
   const Motion& m = outcome_.synthesized.motion;
   for (int f = 0; f < m.frames(); ++f) outcome_.path.push_back(m.ground(f));
   outcome_.partial_motions = static_cast<int>(outcome_.result.steps.size());
   // Modes in order, one entry per run of partial motions in the same mode; frames per mode.
-  for (const PlanStep& step : outcome_.result.steps) {
+  for (size_t s = 0; s < outcome_.result.steps.size(); ++s) {
+    const PlanStep& step = outcome_.result.steps[s];
     const std::string& mode = task_.modes[step.mode];
     if (outcome_.modes.empty() || outcome_.modes.back() != mode) outcome_.modes.push_back(mode);
-    outcome_.mode_frames[mode] += step.frames;
+    int first = 0, last = -1;
+    if (step.superimposed) superimposed_range(outcome_.synthesized, outcome_.result, static_cast<int>(s), first, last);
+    outcome_.mode_frames[mode] += step.superimposed ? last - first + 1 : step.frames;
   }
   outcome_.collisions = check_collisions(db_.skeleton, body_, scene_, m);
   outcome_.quality = measure_quality(db_.skeleton, meter_, m);
   SlideTally source;
   for (const PlanStep& step : outcome_.result.steps) {
+    if (step.superimposed || step.edge < 0) continue;
     const Segment& seg = graph_.segments[graph_.edges[step.edge].segment];
     tally_foot_slide(db_.skeleton, meter_, db_.clips[seg.clip].motion, seg.first_frame, seg.first_frame + step.frames,
                      source);
@@ -105,6 +124,17 @@ void PlanningSession::finish_plan() {
   const GroundPose& end = outcome_.path.back();
   outcome_.goal_error_m = planar_length(end.x - request.goal_x, end.z - request.goal_z);
   outcome_.duration_s = (m.frames() - 1) / m.fps;
+}
+
+void PlanningSession::register_skill(const std::string& name, SkillFactory factory) {
+  search_.reset();
+  factories_.emplace_back(name, std::move(factory));
+}
+
+std::vector<std::string> PlanningSession::skill_names() const {
+  std::vector<std::string> names = builtin_skill_names();
+  for (const auto& f : factories_) names.push_back(f.first);
+  return names;
 }
 
 double PlanningSession::source_foot_slide_mps() const {

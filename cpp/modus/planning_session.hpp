@@ -2,6 +2,7 @@
 // of clips, its motion graph, a scene, and the last plan with its synthesised motion.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -64,8 +65,12 @@ class PlanningSession {
     search_.reset();
     task_ = task;
   }
-  // The names of the skills this session plans with (Sigma).
-  static std::vector<std::string> skill_names() { return {"locomotion"}; }
+  // Sigma: locomotion, and any skill registered here. A factory makes the skill for one plan
+  // (it may keep references to the session and the request, which outlive the plan).
+  using SkillFactory = std::function<std::unique_ptr<Skill>(const PlanningSession&, const PlanRequest&)>;
+  void register_skill(const std::string& name, SkillFactory factory);
+  std::vector<std::string> skill_names() const;
+  static std::vector<std::string> builtin_skill_names() { return {"locomotion"}; }
 
   const Database& database() const { return db_; }
   const MotionGraph& graph() const { return graph_; }
@@ -93,7 +98,8 @@ class PlanningSession {
   PlanOutcome outcome_;
   Task task_ = locomotion_task();
   PlanRequest request_;  // of the plan under way: skills and search refer to it
-  std::unique_ptr<Skill> locomotion_;
+  std::vector<std::pair<std::string, SkillFactory>> factories_;
+  std::vector<std::unique_ptr<Skill>> skills_;  // of the plan under way, or the last
   std::unique_ptr<MultimodalSearch> search_;
   bool has_graph_ = false, has_scene_ = false;
   double build_ms_ = 0.0;

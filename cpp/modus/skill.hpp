@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "modus/motion.hpp"
 #include "modus/plan_types.hpp"
 
 namespace modus {
@@ -28,10 +29,19 @@ struct Expansion {
   PlanStep step;             // skill, edge, variant, origin, frames (mode is set by the planner)
 };
 
+// How a skill's partial motion joins the solution: appended after the branch's motion (the
+// character moves on), or superimposed on the last appended segment (an arm layer on top of
+// walking).
+enum class Composition { Append, Superimpose };
+
 class Skill {
  public:
   virtual ~Skill() = default;
   virtual std::string name() const = 0;
+  virtual Composition composition() const { return Composition::Append; }
+  // Superimposing skills: lay the step's layer over frames [first, last] of the assembled
+  // motion (the segment it was planned on).
+  virtual void superimpose(const PlanStep&, Motion&, int /*first*/, int /*last*/) const {}
   // Lambda's fast test, before any expensive work: could the skill act here at all?
   virtual bool can_activate(const SearchNode&) const { return true; }
   // The partial motions from this node; none means null (collisions, unreachable, ...).

@@ -207,3 +207,69 @@ TEST_CASE("anytime: more solutions while budget remains, best first") {
   CHECK(r.solutions.size() == 5);
   for (size_t i = 1; i < r.solutions.size(); ++i) CHECK(r.solutions[i].cost >= r.solutions[i - 1].cost);
 }
+
+namespace {
+
+// An arm layer stand-in: superimposed on the segment it is planned on, it turns the right
+// forearm; it may act once, from locomotion, and leads to the "waved" mode.
+class WaveSkill : public Skill {
+ public:
+  explicit WaveSkill(int joint) : joint_(joint) {}
+  std::string name() const override { return "wave"; }
+  Composition composition() const override { return Composition::Superimpose; }
+  void expand(const SearchNode& n, std::vector<Expansion>& out) override {
+    if (n.depth < 3) return;  // only after a few steps of walking
+    Expansion x;
+    x.graph_node = n.graph_node;
+    x.pose = n.pose;
+    x.cost = 0.01;
+    x.step.origin = n.pose;
+    out.push_back(x);
+  }
+  void superimpose(const PlanStep&, Motion& m, int first, int last) const override {
+    for (int f = first; f <= last; ++f)
+      m.pose(f)[joint_] = Quat(Eigen::AngleAxisd(1.0, Vec3::UnitY())) * m.pose(f)[joint_];
+    layered_first = first, layered_last = last;
+  }
+  mutable int layered_first = -1, layered_last = -1;
+
+ private:
+  int joint_;
+};
+
+}  // namespace
+
+TEST_CASE("skills: a superimposed partial motion lies on the segment it was planned on") {
+  // A session of its own: the skill registered here must not reach the other tests.
+  const auto own = test::make_default_session();
+  PlanningSession& s = *own;
+  s.set_scene(test::load_scene("obstacles"));
+  const int forearm = s.database().skeleton.find("RightForeArm");
+  WaveSkill* wave = nullptr;
+  s.register_skill("wave", [&](const PlanningSession&, const PlanRequest&) {
+    auto w = std::make_unique<WaveSkill>(forearm);
+    wave = w.get();
+    return w;
+  });
+  // Walk, wave once, walk on to the goal: the goal mode is only reached after a wave.
+  Task task;
+  task.modes = {"locomotion", "waved", "after"};
+  task.next = {{0, 1}, {2}, {2}};
+  task.skills = {{"locomotion", {0}, 0}, {"wave", {0}, 1}, {"locomotion", {1, 2}, 2}};
+  task.goal_mode = 2;
+  s.set_task(task);
+  PlanRequest r;
+  r.goal_x = s.scene().goal_x;
+  r.goal_z = s.scene().goal_z;
+  const PlanOutcome& o = s.plan(r);
+  REQUIRE(o.result.success);
+  REQUIRE(wave != nullptr);
+  // The wave comes between steps of walking, and its layer covers exactly the appended step
+  // before it.
+  REQUIRE(o.modes.size() == 3);
+  CHECK(o.modes == std::vector<std::string>{"locomotion", "waved", "after"});
+  REQUIRE(wave->layered_first > 0);
+  CHECK(o.mode_frames.at("waved") == wave->layered_last - wave->layered_first + 1);
+  for (int f = wave->layered_first; f <= wave->layered_last; ++f) CHECK(o.synthesized.step_of_frame[f] >= 0);
+  CHECK(o.collisions.frames_in_collision == 0);
+}

@@ -68,7 +68,7 @@ TEST_CASE("task: an explicit locomotion task plans as the default") {
   r.goal_z = s.scene().goal_z;
   s.set_task(locomotion_task());
   const long expansions = s.plan(r).result.expansions;
-  s.set_task(parse_task_json(text, "narrow.json", PlanningSession::skill_names()));
+  s.set_task(parse_task_json(text, "narrow.json", s.skill_names()));
   CHECK(s.task().modes.size() == 1);
   const PlanOutcome& o = s.plan(r);
   CHECK(o.result.success);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
 
@@ -21,22 +22,25 @@ inline std::string read_text(const std::string& path) {
   return s.str();
 }
 
-// A session holding the default database (assets/mocap/cmu69.json), graph built once.
+// A new session holding the default database (assets/mocap/cmu69.json), graph built.
+inline std::unique_ptr<PlanningSession> make_default_session() {
+  auto s = std::make_unique<PlanningSession>();
+  const Manifest m = parse_manifest_json(read_text(repo_path("assets/mocap/cmu69.json")), "cmu69.json");
+  for (const ManifestClip& c : m.clips) {
+    ImportOptions o;
+    o.unit_m = m.unit_m;
+    o.first_frame = c.first_frame;
+    o.last_frame = c.last_frame;
+    s->add_clip(c.file, c.label, read_text(repo_path(m.data_dir + "/" + c.file)), o);
+  }
+  s->build_graph();
+  return s;
+}
+
+// The default session shared by the tests, built once.
 inline PlanningSession& default_session() {
-  static PlanningSession session = [] {
-    PlanningSession s;
-    const Manifest m = parse_manifest_json(read_text(repo_path("assets/mocap/cmu69.json")), "cmu69.json");
-    for (const ManifestClip& c : m.clips) {
-      ImportOptions o;
-      o.unit_m = m.unit_m;
-      o.first_frame = c.first_frame;
-      o.last_frame = c.last_frame;
-      s.add_clip(c.file, c.label, read_text(repo_path(m.data_dir + "/" + c.file)), o);
-    }
-    s.build_graph();
-    return s;
-  }();
-  return session;
+  static const std::unique_ptr<PlanningSession> session = make_default_session();
+  return *session;
 }
 
 inline Scene load_scene(const std::string& name) {
