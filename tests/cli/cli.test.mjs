@@ -199,8 +199,10 @@ test('plan reports the search: solutions, tree, culling, modes, progress', () =>
   const lines = r.err.split('\n').filter((l) => l.startsWith('progress: '));
   assert.ok(lines.length >= 2, r.err);
   assert.match(lines[0], /progress: \d+ expansions, frontier \d+, [\d.]+ m from the goal, 0 solutions, \d+ ms/);
-  // A small cap per floor cell culls, and ends the hopeless search sooner.
-  const capped = run('plan', slit, '--json', '--time-limit', '0.6', '--cull-max', '5').json();
-  assert.ok(capped.culled_nodes > 0);
-  assert.ok(capped.expansions < r.json().expansions);
+  // A small cap per floor cell culls, and so exhausts the hopeless search well within a
+  // generous limit (no timing in the assertion).
+  const capped = run('plan', slit, '--json', '--time-limit', '60', '--cull-max', '5');
+  assert.equal(capped.code, 1);
+  assert.ok(capped.json().culled_nodes > 0);
+  assert.match(capped.err, /the search exhausted every collision-free motion/);
 });
