@@ -173,7 +173,7 @@ bool MultimodalSearch::run(double slice_ms) {
   const double slice_end = s.elapsed_ms() + slice_ms;
   bool stop = false;
   while (!s.open.empty() && !stop) {
-    if ((result.expansions & 15) == 0) {
+    {  // every expansion: a clock read costs far less than one expansion
       const double now = s.elapsed_ms();
       if (now > req.time_limit_s * 1000.0) {
         result.reason = "time limit of " + short_number(req.time_limit_s) + " s reached";
