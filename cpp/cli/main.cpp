@@ -35,7 +35,8 @@ using modus::cli::UsageError;
 namespace {
 
 const char* kUsage = R"(usage:
-  modus graph [--bvh FILE ...] [--manifest FILE] [--threshold M] [--out GRAPH] [--plot DIR] [--json]
+  modus graph [--bvh FILE ...] [--manifest FILE] [--threshold M] [--deform-angles A,B,...|none]
+              [--deform-quality M2] [--out GRAPH] [--plot DIR] [--json]
   modus plan SCENE.json [--bvh FILE ...] [--manifest FILE] [--graph GRAPH] [--seed N] [--time-limit SECONDS]
              [--goal X,Z] [--solutions N] [--cull-max N] [--cull-cell M] [--no-culling] [--no-deformations]
              [--progress] [--tree-out FILE] [--bvh-out FILE] [--json]
@@ -101,6 +102,29 @@ void make_graph(modus::PlanningSession& session, const Arguments& args);
 modus::GraphParams graph_params(const Arguments& args) {
   modus::GraphParams p;
   p.transition_threshold_m = args.number("threshold", p.transition_threshold_m, 0.001, 1.0);
+  p.deformation_quality_max_m2 = args.number("deform-quality", p.deformation_quality_max_m2, 0.0, 1.0);
+  if (args.has("deform-angles")) {
+    // Degrees, comma-separated; "none" for no deformations.
+    const std::string list = args.value("deform-angles", "");
+    p.deformation_angles_deg.clear();
+    if (list != "none") {
+      std::stringstream in(list);
+      std::string item;
+      while (std::getline(in, item, ',')) {
+        size_t used = 0;
+        double v = 0;
+        try {
+          v = std::stod(item, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != item.size() || !(std::abs(v) <= 10.0))
+          throw UsageError("--deform-angles takes degrees (at most 10) separated by commas, or none; not '" + item +
+                           "'");
+        p.deformation_angles_deg.push_back(v);
+      }
+    }
+  }
   return p;
 }
 
@@ -215,7 +239,8 @@ int command_mannequin(const Arguments& args) {
 int main(int argc, char** argv) {
   const std::string command = argc > 1 ? argv[1] : "help";
   try {
-    const std::vector<std::string> common = {"bvh", "manifest", "threshold", "graph"};
+    const std::vector<std::string> common = {"bvh",   "manifest",      "threshold",
+                                             "graph", "deform-angles", "deform-quality"};
     auto with = [&](std::vector<std::string> extra) {
       extra.insert(extra.end(), common.begin(), common.end());
       return extra;
