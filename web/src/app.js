@@ -43,11 +43,14 @@ export class ModusApp {
     /** @type {string} */
     this.status = 'loading';
     /**
-     * Every progress message of database loads since the page opened, oldest first
-     * ({stage, done, total, ms: time since page start}); scripts and tests read it.
+     * Every progress message of database loads and plans since the page opened, oldest
+     * first ({stage, done, total, ms: time since page start}, and for stage `planning` also
+     * expansions, frontier, bestDistance, solutions, elapsedMs); scripts and tests read it.
      * @type {{stage: string, done: number, total: number, ms: number}[]}
      */
     this.progressLog = [];
+    /** @type {import('./worker/protocol.js').SearchTree | null} search tree of the last plan */
+    this.tree = null;
     /**
      * The database in use (no mannequin bytes): {source, graph, graphSource, graphMs,
      * graphFileError?, clipNames, plotsError?}, or null before the first load.
@@ -55,9 +58,13 @@ export class ModusApp {
      */
     this.database = null;
     this._onProgress = (progress) => {
-      this.progressLog.push({ stage: progress.stage, done: progress.done, total: progress.total,
-        ms: Math.round(performance.now()) });
-      if (this.status === 'loading') this.panel.showProgress(progress);
+      const { requestId, ...fields } = progress;
+      this.progressLog.push({ ...fields, ms: Math.round(performance.now()) });
+      if (progress.stage === 'planning') {
+        if (this.status === 'planning') this.panel.showPlanProgress(progress);
+      } else if (this.status === 'loading') {
+        this.panel.showProgress(progress);
+      }
     };
 
     /** @type {Map<string, object>} */
@@ -125,9 +132,25 @@ export class ModusApp {
   }
 
   /**
-   * Plans from the scene start to (x, z), then plays the motion in a loop.
-   * Resolves with the module's plan summary, also when the planner reported
-   * success: false (the page then shows the error); rejects for other failures.
+   * Uses a scene given as an object (the assets/scenes/*.json format) instead of a shipped
+   * one; the scene selector shows it as `name`.
+   * @param {object} scene
+   * @param {string} [name='custom']
+   * @returns {Promise<void>}
+   */
+  setSceneObject(scene, name = 'custom') {
+    return this._enqueue(async () => {
+      if (!scene || typeof scene !== 'object' || Array.isArray(scene)) throw new Error('setSceneObject: the scene must be an object');
+      await this._showScene(JSON.parse(JSON.stringify(scene)), String(name));
+      this._setStatus('ready');
+    }, 'loading');
+  }
+
+  /**
+   * Plans from the scene start to (x, z), then plays the motion in a loop; the search
+   * tree is drawn (success or not). Resolves with the module's plan summary, also when the
+   * planner reported success: false (the page then shows the error) and when the plan was
+   * cancelled (reason "cancelled": the page is then ready again); rejects for other failures.
    * @param {{x: number, z: number, seed?: number, timeLimit?: number}} goal
    * @returns {Promise<object>}
    */
@@ -141,22 +164,55 @@ export class ModusApp {
       this.panel.setGoal(x, z);
       let result;
       try {
-        result = await this.client.plan({ x, z, seed, timeLimit });
+        result = await this.client.plan({ x, z, seed, timeLimit, onProgress: this._onProgress });
       } catch (err) {
         if (err?.summary) {
+          this._showTree(err.tree ?? null, err.summary);
           this.panel.showSummary(err.summary);
-          this._showError(err);
+          if (err.cancelled) {
+            this._setStatus('ready');
+            this.panel.showNote(cancelledNote(err.summary));
+          } else {
+            this._showError(err);
+          }
           return err.summary;
         }
         throw err;
       }
       this.motion = result;
+      this._showTree(result.tree ?? null, result.summary);
       this.sceneView.setPath(result.path);
       this.panel.showSummary(result.summary);
       this.playback.setMotion(result.frames, result.fps);
       this.playback.play(); // → status 'playing'
       return result.summary;
     }, 'planning');
+  }
+
+  /**
+   * Cancels the running plan (it then resolves with reason "cancelled" and the page is
+   * ready again) and any queued ones. Does nothing when no plan runs.
+   * @returns {Promise<{cancelled: number[]}>}  ids of the plan requests it reached
+   */
+  cancel() {
+    if (this.status === 'planning') this.panel.setCancelling(true);
+    return this.client.cancel();
+  }
+
+  /** Shows or hides the search tree. @param {boolean} visible */
+  setTreeVisible(visible) {
+    this.panel.treeToggle.checked = Boolean(visible);
+    this.sceneView.setTreeVisible(Boolean(visible));
+    this.viewer.invalidate();
+  }
+
+  /**
+   * What the search tree view draws: {nodes, solutions, segments (tree segments drawn),
+   * locomotion, manipulation (segments of each colour), branch (segments of the chosen
+   * branch), visible}.
+   */
+  get treeStats() {
+    return this.sceneView.treeStats();
   }
 
   /**
@@ -199,6 +255,7 @@ export class ModusApp {
     const run = async () => {
       this._busy = true;
       this.panel.clearError();
+      this.panel.clearNote();
       this._setStatus(status);
       try {
         return await task();
@@ -225,6 +282,11 @@ export class ModusApp {
       scene = await fetchJson(`scenes/${encodeURIComponent(name)}.json`);
       this._sceneCache.set(name, scene);
     }
+    await this._showScene(scene, name);
+  }
+
+  /** Sends the scene to the planner, then shows it. @param {object} scene @param {string} name */
+  async _showScene(scene, name) {
     await this.client.setScene(scene);
     this.scene = scene;
     this.sceneName = name;
@@ -260,12 +322,25 @@ export class ModusApp {
     this.panel.showPictures(info.plots, plotsError);
   }
 
-  /** Drops the shown motion and path; the character waits at the start. */
+  /** Drops the shown motion, path and search tree; the character waits at the start. */
   _clearMotion() {
     this.motion = null;
     this.playback.setMotion(0, 60);
     this.sceneView.setPath(null);
+    this._showTree(null);
     this._showCharacterAtStart();
+  }
+
+  /**
+   * @param {import('./worker/protocol.js').SearchTree | null} tree
+   * @param {object | null} [summary]  The plan's summary.
+   */
+  _showTree(tree, summary = null) {
+    this.tree = tree;
+    this.sceneView.setTree(tree);
+    this.sceneView.setTreeVisible(this.panel.treeToggle.checked);
+    this.panel.showTreeInfo(tree, summary);
+    this.viewer.invalidate();
   }
 
   _showCharacterAtStart() {
@@ -302,9 +377,10 @@ export class ModusApp {
       // The error is already shown in the page; nothing else to do with it here.
       if (point) this.plan({ x: round2(point.x), z: round2(point.z) }).catch(() => {});
     });
+    // Software WebGL is slow: render only when the ring really changed (not on every move
+    // over the canvas while a plan runs and the ring stays hidden).
     const hover = (point) => {
-      this.sceneView.setHover(point);
-      this.viewer.invalidate();
+      if (this.sceneView.setHover(point)) this.viewer.invalidate();
     };
     canvas.addEventListener('pointermove', (e) => {
       hover(this.scene && !this._busy ? this.viewer.groundPoint(e.clientX, e.clientY) : null);
@@ -326,6 +402,8 @@ export class ModusApp {
       if (files.length > 0) this.loadClips(files).catch(ignore);
     });
     this.panel.defaultButton.addEventListener('click', () => this.loadDefaultDatabase().catch(ignore));
+    this.panel.cancelButton.addEventListener('click', () => this.cancel().catch(ignore));
+    this.panel.treeToggle.addEventListener('change', () => this.setTreeVisible(this.panel.treeToggle.checked));
 
     // Space toggles playback, unless a form control has the focus.
     window.addEventListener('keydown', (e) => {
@@ -336,6 +414,14 @@ export class ModusApp {
       else this.playback.play();
     });
   }
+}
+
+/** "Cancelled after 1.2 s (3,456 expansions)." @param {object} summary */
+function cancelledNote(summary) {
+  const parts = [];
+  if (Number.isFinite(summary?.plan_ms)) parts.push(`after ${(summary.plan_ms / 1000).toFixed(1)} s`);
+  if (Number.isFinite(summary?.expansions)) parts.push(`(${summary.expansions.toLocaleString('en-US')} expansions)`);
+  return `Cancelled${parts.length ? ` ${parts.join(' ')}` : ''}.`;
 }
 
 /** @param {number} v */

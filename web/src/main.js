@@ -10,19 +10,27 @@ const app = new ModusApp({
 
 /**
  * Scripting surface of the page.
- * - plan({x, z, seed?, timeLimit?}) → Promise<PlanSummary> (also for success: false; rejects on other errors)
- * - setScene(name) → Promise<void>
+ * - plan({x, z, seed?, timeLimit?}) → Promise<PlanSummary> (also for success: false, and with
+ *   reason "cancelled" after cancel(); rejects on other errors)
+ * - cancel() → Promise<{cancelled: number[]}>: stops the running plan (status back to ready)
+ * - setScene(name) → Promise<void>  (a shipped scene, see `scenes`)
+ * - setSceneObject(scene, name = 'custom') → Promise<void>  (a scene object, assets/scenes format)
  * - loadClips(files) → Promise<GraphSummary>   (File objects or {name, text, label?} clips)
  * - ready → Promise that settles when start-up is done
  * - status, scenes, scene: current values
  * - database: the database in use ({source, graph, graphSource: 'file' | 'built', graphMs, clipNames, …}) or null
- * - progressLog: every load progress message so far ({stage, done, total, ms}), oldest first
+ * - progressLog: every progress message so far ({stage, done, total, ms}; stage `planning` adds
+ *   expansions, frontier, bestDistance, solutions, elapsedMs), oldest first
+ * - treeStats: what the search tree view draws ({nodes, solutions, segments, locomotion,
+ *   manipulation, branch, visible}); showTree: get / set the "Show search tree" toggle
  */
 window.modus = {
   app,
   client: app.client,
   plan: (goal) => app.plan(goal),
+  cancel: () => app.cancel(),
   setScene: (name) => app.setScene(name),
+  setSceneObject: (scene, name) => app.setSceneObject(scene, name),
   loadClips: (files) => app.loadClips(files),
   ready: app.start().catch(() => {}), // start-up errors are shown in the page
   get status() { return app.status; },
@@ -30,4 +38,7 @@ window.modus = {
   get scene() { return app.sceneName; },
   get database() { return app.database; },
   get progressLog() { return app.progressLog; },
+  get treeStats() { return app.treeStats; },
+  get showTree() { return app.panel.treeToggle.checked; },
+  set showTree(visible) { app.setTreeVisible(visible); },
 };

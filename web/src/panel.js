@@ -9,9 +9,10 @@ export const PICTURES = Object.freeze([
 ]);
 
 /**
- * The DOM side panel: status line, busy spinner, load progress, error banner, scene
- * selector, goal, last-plan summary, database info and the graph pictures (with their
- * full-size viewer). Holds no app state; ModusApp drives it.
+ * The DOM side panel: status line, busy spinner, load and planning progress, Cancel button,
+ * notes, error banner, scene selector, goal, last-plan summary, search tree toggle and
+ * legend, database info and the graph pictures (with their full-size viewer). Holds no app
+ * state; ModusApp drives it.
  */
 export class Panel {
   /** @param {Document} doc */
@@ -36,6 +37,12 @@ export class Panel {
     this.progressTrack = $('progress-track');
     this.progressFill = $('progress-fill');
     this.progressText = $('progress-text');
+    this.cancelButton = /** @type {HTMLButtonElement} */ ($('cancel-button'));
+    this.note = $('note');
+    this.treeToggle = /** @type {HTMLInputElement} */ ($('tree-toggle'));
+    this.treeInfo = $('tree-info');
+    /** @type {string} kind of the current status (loading, ready, planning, playing, error) */
+    this._kind = '';
     this.pictures = $('pictures');
     this.viewerDialog = /** @type {HTMLDialogElement} */ ($('picture-viewer'));
     this.viewerImage = /** @type {HTMLImageElement} */ ($('picture-viewer-image'));
@@ -65,7 +72,70 @@ export class Panel {
     this.sceneSelect.disabled = busy || this.sceneSelect.options.length === 0;
     this.fileInput.disabled = busy;
     this.defaultButton.disabled = busy;
-    if (kind !== 'loading') this.progress.hidden = true;
+    // A new busy phase starts without the last one's progress.
+    if (kind !== this._kind || !busy) this.progress.hidden = true;
+    this._kind = kind;
+    this.cancelButton.hidden = kind !== 'planning';
+    this.setCancelling(false);
+  }
+
+  /** The Cancel button while a cancel is on its way (disabled, "Cancelling…"). @param {boolean} on */
+  setCancelling(on) {
+    this.cancelButton.disabled = on || this._kind !== 'planning';
+    this.cancelButton.textContent = on ? 'Cancelling…' : 'Cancel';
+  }
+
+  /**
+   * Shows a running plan's progress under the status line: time used of the time limit as
+   * the bar, and expansions, best distance to the goal and elapsed time as text.
+   * @param {{done: number, total: number, expansions?: number, bestDistance?: number | null,
+   *   elapsedMs?: number, solutions?: number}} progress
+   */
+  showPlanProgress({ done, total, expansions, bestDistance, elapsedMs, solutions }) {
+    const fraction = total > 0 ? Math.min(Math.max(done / total, 0), 1) : 0;
+    const parts = [`${fmt(expansions, 0)} expansions`];
+    if (typeof bestDistance === 'number' && Number.isFinite(bestDistance)) parts.push(`best ${fmt(bestDistance, 2)} m`);
+    if (typeof solutions === 'number' && solutions > 0) parts.push(`${fmt(solutions, 0)} found`);
+    parts.push(`${fmt((elapsedMs ?? done) / 1000, 1)} s`);
+    this.progressText.textContent = parts.join(' · ');
+    this.progressTrack.classList.remove('indeterminate');
+    this.progressFill.style.width = `${(fraction * 100).toFixed(1)}%`;
+    this.progressTrack.setAttribute('aria-label', 'Planning time used');
+    this.progressTrack.setAttribute('aria-valuenow', String(Math.round(fraction * 100)));
+    this.progressTrack.setAttribute('aria-valuetext', this.progressText.textContent);
+    this.progress.hidden = false;
+  }
+
+  /** A short note under the status line (e.g. "Cancelled."), until the next action. @param {string} text */
+  showNote(text) {
+    this.note.textContent = text;
+    this.note.hidden = false;
+  }
+
+  clearNote() {
+    this.note.hidden = true;
+    this.note.textContent = '';
+  }
+
+  /**
+   * The search tree's counts next to its toggle; null: no tree.
+   * @param {{nodes: number, solutions: number, skills?: Record<string, number>} | null} tree
+   * @param {{culled_nodes?: number} | null} [summary]  The plan's summary (for the culled count).
+   */
+  showTreeInfo(tree, summary = null) {
+    if (!tree) {
+      this.treeInfo.textContent = 'Drawn after a plan.';
+      return;
+    }
+    const other = Object.entries(tree.skills ?? {}).filter(([skill]) => skill !== 'locomotion')
+      .reduce((sum, [, count]) => sum + count, 0);
+    const parts = [`${fmt(tree.nodes, 0)} nodes`];
+    if (other > 0) parts.push(`${fmt(other, 0)} manipulation`);
+    if (typeof summary?.culled_nodes === 'number' && summary.culled_nodes > 0) {
+      parts.push(`${fmt(summary.culled_nodes, 0)} culled`);
+    }
+    parts.push(`${fmt(tree.solutions, 0)} solution${tree.solutions === 1 ? '' : 's'}`);
+    this.treeInfo.textContent = parts.join(' · ');
   }
 
   /**
@@ -78,6 +148,7 @@ export class Panel {
     const fraction = total > 0 ? Math.min(Math.max(done / total, 0), 1) : 0;
     const indeterminate = !counted && fraction < 1;
     this.progressText.textContent = counted ? `${stage} ${done} / ${total}` : `${stage}…`;
+    this.progressTrack.setAttribute('aria-label', 'Loading');
     this.progressTrack.classList.toggle('indeterminate', indeterminate);
     this.progressFill.style.width = indeterminate ? '' : `${(fraction * 100).toFixed(1)}%`;
     if (indeterminate) this.progressTrack.removeAttribute('aria-valuenow');
@@ -96,9 +167,14 @@ export class Panel {
     this.banner.hidden = true;
   }
 
-  /** @param {string[]} names @param {string} current */
+  /**
+   * The scene selector; a `current` not among `names` (a scene set by a script) is listed too.
+   * @param {string[]} names @param {string} current
+   */
   setScenes(names, current) {
-    this.sceneSelect.replaceChildren(...names.map((name) => new Option(name, name, false, name === current)));
+    const options = names.map((name) => new Option(name, name, false, name === current));
+    if (current && !names.includes(current)) options.push(new Option(`${current} (script)`, current, false, true));
+    this.sceneSelect.replaceChildren(...options);
   }
 
   /** @param {number} x @param {number} z */
@@ -115,6 +191,7 @@ export class Panel {
       this.summary.replaceChildren(muted('No plan yet.'));
       return;
     }
+    const cancelled = !summary.success && summary.reason === 'cancelled';
     const rows = summary.success
       ? [
         ['Result', 'success'],
@@ -128,7 +205,7 @@ export class Panel {
         ['Expansions', fmt(summary.expansions, 0)],
       ]
       : [
-        ['Result', 'failed'],
+        ['Result', cancelled ? 'cancelled' : 'failed'],
         ['Plan time', unit(summary.plan_ms, 0, 'ms')],
         ['Expansions', fmt(summary.expansions, 0)],
       ];
@@ -142,13 +219,13 @@ export class Panel {
       dt.textContent = key;
       const dd = document.createElement('dd');
       dd.textContent = value;
-      if (key === 'Result') dd.className = summary.success ? 'good' : 'bad';
+      if (key === 'Result') dd.className = summary.success ? 'good' : cancelled ? 'muted-value' : 'bad';
       if (key === 'Collisions' && summary.collisions > 0) dd.className = 'bad';
       if (key === 'Modes') dd.className = 'wrap';
       list.append(dt, dd);
     }
     this.summary.replaceChildren(list);
-    if (!summary.success && summary.reason) {
+    if (!summary.success && summary.reason && !cancelled) {
       const reason = muted(String(summary.reason));
       reason.classList.add('reason');
       this.summary.append(reason);

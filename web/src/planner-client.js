@@ -6,8 +6,12 @@ import { PlannerError } from './planner-error.js';
 /** @typedef {import('./worker/protocol.js').PlanResult} PlanResult */
 /** @typedef {import('./worker/protocol.js').ProgressMessage} ProgressMessage */
 /**
- * Called with each progress message of a running `init` / `loadClips`.
- * @typedef {(progress: {stage: string, done: number, total: number, requestId: number}) => void} ProgressCallback
+ * Called with each progress message of a running `init` / `loadClips` / `plan`
+ * (`planning` messages also carry the PlanningProgress fields of protocol.js:
+ * expansions, frontier, bestDistance, solutions, elapsedMs).
+ * @typedef {(progress: {stage: string, done: number, total: number, requestId: number,
+ *   expansions?: number, frontier?: number, bestDistance?: number | null, solutions?: number,
+ *   elapsedMs?: number}) => void} ProgressCallback
  */
 
 /**
@@ -23,9 +27,17 @@ import { PlannerError } from './planner-error.js';
  * const { summary, motion, stride, frames } = await client.plan({ x: 9, z: 9 });
  *
  * Progress of `init` and `loadClips` (stages: fetching, parsing, loading graph, building
- * graph, drawing pictures) goes to the client's `onProgress` and to the call's own one:
+ * graph, drawing pictures) and `plan` (stage planning) goes to the client's `onProgress`
+ * and to the call's own one:
  * @example
  * const client = new PlannerClient({ onProgress: ({ stage, done, total }) => console.log(stage, done, total) });
+ *
+ * A running plan stops at `cancel()`; it then rejects with a PlannerError whose
+ * `cancelled` is true (`summary.reason` "cancelled"):
+ * @example
+ * const planned = client.plan({ x: 9, z: 9, onProgress: (p) => console.log(p.expansions, p.bestDistance) });
+ * setTimeout(() => client.cancel(), 500);
+ * try { await planned; } catch (err) { if (!err.cancelled) throw err; }
  */
 export class PlannerClient {
   /**
@@ -79,17 +91,30 @@ export class PlannerClient {
   }
 
   /**
-   * Plans from the scene start to the goal (x, z). Rejects with a PlannerError (with
-   * `summary`) when the planner reports `success: false`.
+   * Plans from the scene start to the goal (x, z); the result carries the search tree.
+   * Rejects with a PlannerError (with `summary` and `tree`) when the planner reports
+   * `success: false`, also after `cancel()` (then `err.cancelled` is true).
    * @param {object} goal
    * @param {number} goal.x            Goal x, metres.
    * @param {number} goal.z            Goal z, metres.
    * @param {number} [goal.seed=1]     Random seed.
    * @param {number} [goal.timeLimit=10]  Time limit, seconds.
+   * @param {ProgressCallback} [goal.onProgress]  Progress of this plan (stage planning, about
+   *                                   every 25 ms once the search takes longer than that).
    * @returns {Promise<PlanResult>}
    */
-  plan({ x, z, seed = 1, timeLimit = 10 }) {
-    return this._request(RequestType.PLAN, { x, z, seed, timeLimit });
+  plan({ x, z, seed = 1, timeLimit = 10, onProgress }) {
+    return this._request(RequestType.PLAN, { x, z, seed, timeLimit }, onProgress);
+  }
+
+  /**
+   * Cancels the running plan and any queued ones: each rejects with a cancelled
+   * PlannerError (summary.reason "cancelled") within a planning slice. Other requests are
+   * not affected. Resolves with the ids of the plan requests it reached (empty: none).
+   * @returns {Promise<{cancelled: number[]}>}
+   */
+  cancel() {
+    return this._request(RequestType.CANCEL, {});
   }
 
   /**
@@ -143,14 +168,17 @@ export class PlannerClient {
     if (!pending) return;
     this._pending.delete(message.id);
     if (message.ok) pending.resolve(message.result);
-    else pending.reject(new PlannerError(message.error?.message ?? 'unknown planner error', message.error?.summary));
+    else {
+      pending.reject(new PlannerError(message.error?.message ?? 'unknown planner error', message.error?.summary,
+        message.error?.tree));
+    }
   }
 
   /** @param {ProgressMessage} message */
-  _onProgress({ requestId, stage, done, total }) {
+  _onProgress({ type, requestId, stage, done, total, ...fields }) {
     const pending = this._pending.get(requestId);
     if (!pending) return; // a late message of a settled request
-    const progress = { stage: String(stage), done: Number(done), total: Number(total), requestId };
+    const progress = { ...fields, stage: String(stage), done: Number(done), total: Number(total), requestId };
     // A broken progress display must not break the request.
     for (const callback of [pending.onProgress, this.onProgress]) {
       if (typeof callback !== 'function') continue;

@@ -14,9 +14,19 @@ const COLORS = {
   edge: 0x4b4038,
   start: 0x2f9e6a,
   goal: 0xe2513f,
-  path: 0x2f6fe0,
+  path: 0x7b4fd6,  // violet: apart from the tree's blue (manipulation)
   hover: 0x2f6fe0,
+  // Search tree (style.css .swatch uses the same colours).
+  treeLocomotion: 0xd7443a,
+  treeManipulation: 0x2b63d9,
+  treeBranch: 0x1f2933,
 };
+
+/** Heights above the floor: grid 0.003, markers 0.008, tree 0.012, path 0.02, chosen branch 0.024. */
+const TREE_Y = 0.012;
+const BRANCH_Y = 0.024;
+/** Radius of the node dots on the chosen branch, metres. */
+const BRANCH_NODE_RADIUS = 0.04;
 
 /**
  * Three.js meshes of one scene (the assets/scenes/*.json format): floor with grid, boxes,
@@ -46,6 +56,23 @@ export class SceneView {
       transparent: true, opacity: 0.9, depthWrite: false });
     /** @type {Line2 | null} */
     this._path = null;
+
+    /** The search tree: one LineSegments per colour, plus the chosen branch (see setTree). */
+    this._tree = new THREE.Group();
+    this._tree.name = 'search-tree';
+    this.group.add(this._tree);
+    this._treeMaterials = {
+      locomotion: new THREE.LineBasicMaterial({ color: COLORS.treeLocomotion, transparent: true, opacity: 0.55,
+        depthWrite: false }),
+      manipulation: new THREE.LineBasicMaterial({ color: COLORS.treeManipulation, transparent: true, opacity: 0.8,
+        depthWrite: false }),
+      branch: new LineMaterial({ color: COLORS.treeBranch, linewidth: 2, worldUnits: false, transparent: true,
+        opacity: 0.85, depthWrite: false }),
+      node: new THREE.MeshBasicMaterial({ color: COLORS.treeBranch, transparent: true, opacity: 0.9,
+        depthWrite: false }),
+    };
+    this._nodeGeometry = new THREE.CircleGeometry(BRANCH_NODE_RADIUS, 16).rotateX(-Math.PI / 2);
+    this._treeStats = { nodes: 0, solutions: 0, segments: 0, locomotion: 0, manipulation: 0, branch: 0 };
   }
 
   /**
@@ -110,10 +137,20 @@ export class SceneView {
     return { x: this._goal.position.x, z: this._goal.position.z };
   }
 
-  /** Shows a faint ring where a click would set the goal; null hides it. @param {THREE.Vector3 | null} point */
+  /**
+   * Shows a faint ring where a click would set the goal; null hides it.
+   * @param {THREE.Vector3 | null} point
+   * @returns {boolean} whether anything changed (a hidden ring staying hidden is no change)
+   */
   setHover(point) {
-    this._hover.visible = Boolean(point);
-    if (point) this._hover.position.set(point.x, 0.006, point.z);
+    if (!point) {
+      const changed = this._hover.visible;
+      this._hover.visible = false;
+      return changed;
+    }
+    this._hover.visible = true;
+    this._hover.position.set(point.x, 0.006, point.z);
+    return true;
   }
 
   /**
@@ -139,6 +176,70 @@ export class SceneView {
     this._path.computeLineDistances();
     this._path.renderOrder = 1;
     this.group.add(this._path);
+  }
+
+  /**
+   * Draws a plan's search tree (the paper's Figure 3) slightly above the floor: each node's
+   * partial motion as a thin segment, red for locomotion and blue for other skills, and the
+   * chosen branch (the solution path) as a darker, wider line. null removes it.
+   * @param {import('./worker/protocol.js').SearchTree | null} tree
+   */
+  setTree(tree) {
+    for (const child of [...this._tree.children]) {
+      this._tree.remove(child);
+      if (child.geometry !== this._nodeGeometry) child.geometry?.dispose();
+      if (child instanceof THREE.InstancedMesh) child.dispose();
+    }
+    const stats = { nodes: 0, solutions: 0, segments: 0, locomotion: 0, manipulation: 0, branch: 0 };
+    if (tree) {
+      stats.nodes = tree.nodes;
+      stats.solutions = tree.solutions;
+      for (const kind of /** @type {const} */ (['locomotion', 'manipulation'])) {
+        const positions = segmentPositions(tree[kind], TREE_Y);
+        const count = positions.length / 6;
+        stats[kind] = count;
+        stats.segments += count;
+        if (count === 0) continue;
+        const geometry = new THREE.BufferGeometry();
+        geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+        const lines = new THREE.LineSegments(geometry, this._treeMaterials[kind]);
+        lines.name = `tree-${kind}`;
+        lines.renderOrder = kind === 'locomotion' ? 0.5 : 0.6;
+        lines.frustumCulled = false;
+        this._tree.add(lines);
+      }
+      const branch = pointPositions(tree.solution, BRANCH_Y);
+      if (branch.length >= 6) {
+        const geometry = new LineGeometry();
+        geometry.setPositions(branch);
+        const line = new Line2(geometry, this._treeMaterials.branch);
+        line.name = 'tree-branch';
+        line.renderOrder = 2; // over the path (1): the branch's nodes are where partial motions meet
+        this._tree.add(line);
+        const count = branch.length / 3;
+        const nodes = new THREE.InstancedMesh(this._nodeGeometry, this._treeMaterials.node, count);
+        nodes.name = 'tree-branch-nodes';
+        const place = new THREE.Matrix4();
+        for (let i = 0; i < count; i++) {
+          nodes.setMatrixAt(i, place.makeTranslation(branch[3 * i], BRANCH_Y + 0.001, branch[3 * i + 2]));
+        }
+        nodes.computeBoundingSphere();
+        nodes.renderOrder = 2.1;
+        this._tree.add(nodes);
+        stats.branch = count - 1;
+      }
+    }
+    this._treeStats = stats;
+  }
+
+  /** @param {boolean} visible */
+  setTreeVisible(visible) {
+    this._tree.visible = visible;
+  }
+
+  /** Counts of what the tree view draws (segments of each colour; branch: its segments). */
+  treeStats() {
+    return { ...this._treeStats, visible: this._tree.visible && this._tree.children.length > 0 };
   }
 
   /** @param {THREE.BufferGeometry} geometry @param {THREE.Material} material */
@@ -251,6 +352,35 @@ export class SceneView {
       disposeTree(child);
     }
   }
+}
+
+/**
+ * x, y, z positions of ground segments (x0, z0, x1, z1 each) at height y, without segments
+ * that are not finite or have no length.
+ * @param {Float32Array | undefined} segments @param {number} y
+ */
+function segmentPositions(segments, y) {
+  const out = new Float32Array(((segments?.length ?? 0) / 4 | 0) * 6);
+  let n = 0;
+  for (let i = 0; segments && i + 3 < segments.length; i += 4) {
+    const x0 = segments[i];
+    const z0 = segments[i + 1];
+    const x1 = segments[i + 2];
+    const z1 = segments[i + 3];
+    if (![x0, z0, x1, z1].every(Number.isFinite) || (x0 === x1 && z0 === z1)) continue;
+    out.set([x0, y, z0, x1, y, z1], n);
+    n += 6;
+  }
+  return out.subarray(0, n);
+}
+
+/** x, y, z positions of ground points (x, z pairs) at height y, finite ones only. */
+function pointPositions(points, y) {
+  const out = [];
+  for (let i = 0; points && i + 1 < points.length; i += 2) {
+    if (Number.isFinite(points[i]) && Number.isFinite(points[i + 1])) out.push(points[i], y, points[i + 1]);
+  }
+  return out;
 }
 
 /** Frees geometries and materials of an object tree. @param {THREE.Object3D} root */

@@ -1,6 +1,7 @@
 // Browser test of the built page: serves web/dist with `vite preview`, drives it in headless
 // Chromium (playwright-core, system /usr/bin/chromium) and checks planning, playback,
-// rendering, the graph pictures, load progress and error handling.
+// rendering, the search tree view, cancelling a plan, the graph pictures, load progress and
+// error handling.
 //
 // Needs: `npm run build` done (web/dist, which includes generated/modus.*, public/mocap and
 // public/scenes). Run: `npm run test:browser` in web/. Writes <repo>/build/browser/demo.png.
@@ -44,7 +45,13 @@ function freePort() {
   });
 }
 
-describe('Modus page in headless Chromium', { timeout: 120_000 }, () => {
+/** The obstacles scene with a pen around its goal (9, 9): its only way in is a 0.4 m slit. */
+const PEN_WALLS = [
+  [[8.2, 8.2], [9.8, 8.2]], [[9.8, 8.2], [9.8, 8.45]], [[9.8, 8.85], [9.8, 9.8]],
+  [[9.8, 9.8], [8.2, 9.8]], [[8.2, 9.8], [8.2, 8.2]],
+].map(([from, to]) => ({ from, to }));
+
+describe('Modus page in headless Chromium', { timeout: 150_000 }, () => {
   /** @type {import('vite').PreviewServer | undefined} */
   let server;
   /** @type {import('playwright-core').Browser | undefined} */
@@ -82,6 +89,16 @@ describe('Modus page in headless Chromium', { timeout: 120_000 }, () => {
 
   function sceneJson(name) {
     return page.evaluate(async (n) => (await fetch(`scenes/${n}.json`)).json(), name);
+  }
+
+  /** The search tree view after a plan: drawn, with more than `minNodes` nodes. */
+  async function assertTreeDrawn(minNodes = 10) {
+    const tree = await page.evaluate(() => window.modus.treeStats);
+    assert.ok(tree.nodes > minNodes, `search tree has ${tree.nodes} nodes`);
+    assert.equal(tree.segments, tree.nodes, `${tree.segments} segments drawn for ${tree.nodes} nodes`);
+    assert.equal(tree.locomotion + tree.manipulation, tree.segments);
+    assert.equal(tree.visible, true, 'search tree not shown');
+    return tree;
   }
 
   async function assertPlansAndPlays(x, z) {
@@ -206,7 +223,20 @@ describe('Modus page in headless Chromium', { timeout: 120_000 }, () => {
   test('obstacles: plans to the scene goal, plays and renders', async () => {
     await setScene('obstacles');
     const scene = await sceneJson('obstacles');
-    await assertPlansAndPlays(...scene.goal.position);
+    const summary = await assertPlansAndPlays(...scene.goal.position);
+    // The search tree of the plan, with its chosen branch (one segment per partial motion).
+    const tree = await assertTreeDrawn();
+    assert.ok(tree.solutions >= 1, 'no solution in the search tree');
+    assert.ok(tree.branch > 0 && tree.branch <= summary.partial_motions, `chosen branch has ${tree.branch} segments`);
+    assert.match(await page.locator('#tree-info').textContent(), new RegExp(`${tree.nodes.toLocaleString('en-US')} nodes`));
+    // The toggle hides and shows it.
+    const toggle = page.locator('#tree-toggle');
+    assert.equal(await toggle.isChecked(), true, '"Show search tree" is off by default');
+    await toggle.uncheck();
+    assert.equal((await page.evaluate(() => window.modus.treeStats)).visible, false, 'tree still shown');
+    await toggle.check();
+    assert.equal((await page.evaluate(() => window.modus.treeStats)).visible, true, 'tree not shown again');
+    await page.evaluate(() => document.querySelector('.panel').scrollTo(0, 0)); // clicking scrolled it
     await page.waitForTimeout(1_000);
     assert.equal(await status(), 'playing', 'playback stopped');
 
@@ -253,6 +283,83 @@ describe('Modus page in headless Chromium', { timeout: 120_000 }, () => {
     }
     await assertPlansAndPlays(...scene.goal.position);
     assert.ok(await page.locator('#banner').isHidden(), 'error banner still shown after a good plan');
+  });
+
+  test('narrow: plans through the gap in the wall without collisions', async () => {
+    await setScene('narrow');
+    const scene = await sceneJson('narrow');
+    await assertPlansAndPlays(...scene.goal.position); // asserts 0 collisions
+    await assertTreeDrawn();
+  });
+
+  test('a plan that cannot finish soon shows progress and stops at Cancel', async () => {
+    // (follows the narrow scene; ends with the obstacles scene again)
+    const scene = await sceneJson('obstacles');
+    await withTimeout(page.evaluate((s) => window.modus.setSceneObject(s, 'pen'), { ...scene, walls: PEN_WALLS }),
+      STARTUP_MS, 'setSceneObject(pen)');
+    try {
+      assert.equal(await status(), 'ready');
+      assert.equal(await page.locator('#scene-select').inputValue(), 'pen');
+      const cancel = page.locator('[data-testid="cancel"]');
+      assert.ok(await cancel.isHidden(), 'Cancel button shown while not planning');
+
+      // The pointer rests on the panel, so that reaching the button moves no hover ring (a
+      // render in software WebGL can hold the page's main thread for a long while).
+      await page.mouse.move(30, 30);
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+      const logged = await page.evaluate(() => window.modus.progressLog.length);
+      // Start the plan without waiting for it; the page keeps its outcome and when it settled.
+      await page.evaluate(() => {
+        window.__cancelTest = {};
+        document.querySelector('[data-testid="cancel"]').addEventListener('click', () => {
+          window.__cancelTest.clickedMs = performance.now();
+        }, { once: true });
+        window.__cancelTest.plan = window.modus.plan({ x: 9, z: 9 }).then(
+          (summary) => Object.assign(window.__cancelTest, { summary, settledMs: performance.now() }),
+          (err) => Object.assign(window.__cancelTest, { error: String(err?.message ?? err), settledMs: performance.now() }));
+      });
+      // Planning, with at least one planning progress message, the progress shown and Cancel.
+      await page.waitForFunction((n) => document.querySelector('[data-testid="status"]')?.textContent === 'planning'
+        && window.modus.progressLog.slice(n).some((p) => p.stage === 'planning'), logged, { timeout: 10_000 });
+      assert.ok(await cancel.isVisible(), 'no visible Cancel button while planning');
+      await page.locator('#progress').waitFor({ state: 'visible', timeout: 5_000 });
+      assert.match(await page.locator('#progress-text').textContent(), /[\d,]+ expansions · best \d+\.\d+ m · \d+\.\d s/);
+      await cancel.click();
+
+      const outcome = await withTimeout(page.evaluate(async () => {
+        await window.__cancelTest.plan;
+        const { summary, error, clickedMs, settledMs } = window.__cancelTest;
+        return { summary, error, ms: settledMs - clickedMs };
+      }), 5_000, 'cancelled plan');
+      assert.equal(outcome.error, undefined, `cancelled plan rejected: ${outcome.error}`);
+      assert.equal(outcome.summary.success, false);
+      assert.equal(outcome.summary.reason, 'cancelled');
+      // The planner itself stops within 50 ms of a cancel (native and wasm tests); here software
+      // WebGL on a loaded machine can hold the main thread, so the page gets a wider margin.
+      assert.ok(outcome.ms < 3_000, `the plan settled ${Math.round(outcome.ms)} ms after the click`);
+      assert.equal(await status(), 'ready', 'a cancel is no error');
+      assert.ok(await page.locator('#banner').isHidden(), 'error banner shown after a cancel');
+      assert.match(await page.locator('[data-testid="note"]').textContent(), /^Cancelled/);
+      assert.ok(await cancel.isHidden(), 'Cancel button still shown');
+      assert.match(await page.locator('#summary').textContent(), /Result\s*cancelled/);
+      const progress = await page.evaluate((n) => window.modus.progressLog.slice(n).filter((p) => p.stage === 'planning'), logged);
+      for (const p of progress) {
+        assert.ok(p.done >= 0 && p.done <= p.total, `bad planning progress ${JSON.stringify(p)}`);
+        assert.ok(Number.isFinite(p.expansions) && Number.isFinite(p.elapsedMs), `planning progress ${JSON.stringify(p)}`);
+      }
+      // The partial search is drawn: no solution, so no chosen branch.
+      const tree = await assertTreeDrawn();
+      assert.equal(tree.branch, 0);
+
+      // The worker is fine: the next plan (same scene, a goal outside the pen) succeeds.
+      await assertPlansAndPlays(7, 2);
+      assert.ok(await page.locator('[data-testid="note"]').isHidden(), 'the Cancelled note outlived the next plan');
+      // Scripts cancel with window.modus.cancel(); with no plan running it reaches none.
+      assert.deepEqual(await page.evaluate(() => window.modus.cancel()), { cancelled: [] });
+      assert.equal(await status(), 'playing');
+    } finally {
+      await setScene('obstacles'); // the following tests use the shipped scene
+    }
   });
 
   test('BVH files: a broken file is rejected, then the files input rebuilds the database', async () => {

@@ -6,7 +6,7 @@ import { ProgressStage, RequestType } from './protocol.js';
 
 /** @typedef {import('./protocol.js').ClipSource} ClipSource */
 /** @typedef {import('./protocol.js').Request} Request */
-/** @typedef {(stage: string, done: number, total: number) => void} Progress */
+/** @typedef {(stage: string, done: number, total: number, extra?: object) => void} Progress */
 /**
  * @typedef {object} BuiltPlanner
  * @property {any} planner
@@ -20,6 +20,8 @@ import { ProgressStage, RequestType } from './protocol.js';
 const GRAPH_FILE = 'graph.bin';
 /** Keys of planner.graphPlots(). */
 const PLOT_NAMES = ['deformation_fan', 'foot_drift', 'graph'];
+/** Length of one planContinue() slice, ms: the worker reads its messages (cancel) in between. */
+const PLAN_SLICE_MS = 25;
 
 /** @type {Promise<any> | null} the module instance (ModusModule), created lazily */
 let modulePromise = null;
@@ -34,10 +36,23 @@ let sceneText = null;
 /** Set when the module aborted: it is unusable and must be re-created. */
 let moduleDead = false;
 
-// Requests run one after another, in arrival order.
+/** Ids of the plan requests received and not answered yet (queued or running). */
+const openPlans = new Set();
+/** Plan requests cancelled while still queued: they are cancelled as soon as they begin. */
+const cancelledPlans = new Set();
+/** Id of the plan between its planBegin() and its last planContinue(), or null. */
+let runningPlan = null;
+
+// Requests run one after another, in arrival order; only `cancel` is served at once, beside
+// the queue, so that it reaches the plan that is running (between two of its slices).
 let queue = Promise.resolve();
 self.addEventListener('message', (event) => {
   const request = /** @type {Request} */ (event.data);
+  if (request?.type === RequestType.CANCEL) {
+    cancel(request);
+    return;
+  }
+  if (request?.type === RequestType.PLAN) openPlans.add(request.id);
   queue = queue.then(() => handle(request));
 });
 
@@ -48,10 +63,41 @@ async function handle(request) {
     const { result, transfer = [] } = await dispatch(request);
     self.postMessage({ id, ok: true, result }, transfer);
   } catch (err) {
-    if (isFatal(err)) moduleDead = true;
+    const fatal = isFatal(err);
+    if (fatal) moduleDead = true;
     const error = { message: errorMessage(err) };
-    if (err && typeof err === 'object' && 'summary' in err) error.summary = err.summary;
-    self.postMessage({ id, ok: false, error });
+    let transfer = [];
+    if (!fatal && err && typeof err === 'object') {
+      if ('summary' in err) error.summary = err.summary;
+      if ('tree' in err) {
+        error.tree = err.tree;
+        transfer = treeTransfer(err.tree);
+      }
+    }
+    self.postMessage({ id, ok: false, error }, transfer);
+  } finally {
+    openPlans.delete(id);
+    cancelledPlans.delete(id);
+  }
+}
+
+/**
+ * Cancels the running plan and the queued ones (all, or only `requestId`); they then finish
+ * as failed plans with reason "cancelled". Answered at once with the ids it reached.
+ * @param {import('./protocol.js').CancelRequest} request
+ */
+function cancel({ id, requestId }) {
+  const targets = requestId === undefined || requestId === null
+    ? [...openPlans] : [...openPlans].filter((planId) => planId === requestId);
+  try {
+    for (const planId of targets) {
+      if (planId === runningPlan) planner?.planCancel();
+      else cancelledPlans.add(planId);
+    }
+    self.postMessage({ id, ok: true, result: { cancelled: targets } });
+  } catch (err) {
+    if (isFatal(err)) moduleDead = true;
+    self.postMessage({ id, ok: false, error: { message: errorMessage(err) } });
   }
 }
 
@@ -121,16 +167,49 @@ async function setScene(scene) {
   return { result: null };
 }
 
-/** @param {import('./protocol.js').PlanRequest} request */
-async function plan({ x, z, seed = 1, timeLimit = 10 }) {
+/**
+ * Plans in slices of PLAN_SLICE_MS (planBegin, then planContinue until done), yielding to
+ * the event loop between slices so that a `cancel` gets in, and posting a `planning`
+ * progress message after every unfinished slice. The search tree goes with the result,
+ * also with a failed (or cancelled) plan's error.
+ * @param {import('./protocol.js').PlanRequest} request
+ */
+async function plan({ id, x, z, seed = 1, timeLimit = 10 }) {
   if (![x, z, seed, timeLimit].every(Number.isFinite)) {
     throw new Error('plan: x, z, seed and timeLimit must be finite numbers');
   }
   const p = await getPlanner();
-  const summary = parseJsonResult(p.plan(x, z, seed, timeLimit), 'plan');
+  const progress = progressReporter(id);
+  const limitMs = Math.max(timeLimit * 1000, 1);
+  checkStatus(p.planBegin(x, z, seed, timeLimit));
+  let summary;
+  runningPlan = id;
+  try {
+    if (cancelledPlans.has(id)) p.planCancel();
+    for (;;) {
+      const state = parseJsonResult(p.planContinue(PLAN_SLICE_MS), 'planContinue');
+      if (state.done) {
+        summary = state;
+        break;
+      }
+      const elapsedMs = finiteOr(state.elapsed_ms, 0);
+      progress(ProgressStage.PLANNING, Math.min(elapsedMs, limitMs), limitMs, {
+        expansions: finiteOr(state.expansions, 0),
+        frontier: finiteOr(state.frontier, 0),
+        bestDistance: finiteOr(state.best_distance_m, null),
+        solutions: finiteOr(state.solutions, 0),
+        elapsedMs,
+      });
+      await yieldToEventLoop();
+    }
+  } finally {
+    runningPlan = null;
+  }
+  delete summary.done;
+  const tree = searchTree(p);
   if (summary.success !== true) {
     const message = summary.reason ? `planning failed: ${summary.reason}` : 'planning failed';
-    throw Object.assign(new Error(message), { summary });
+    throw Object.assign(new Error(message), { summary, tree });
   }
   const frames = p.motionFrames();
   const stride = p.motionStride();
@@ -142,9 +221,81 @@ async function plan({ x, z, seed = 1, timeLimit = 10 }) {
     throw new Error(`plan: motion has ${motion.length} floats, expected ${frames} × ${stride}`);
   }
   return {
-    result: { summary, motion, stride, frames, fps, path },
-    transfer: [motion.buffer, path.buffer],
+    result: { summary, motion, stride, frames, fps, path, tree },
+    transfer: [motion.buffer, path.buffer, ...treeTransfer(tree)],
   };
+}
+
+/**
+ * The last plan's search tree (planner.searchTree()) as compact arrays: each node's partial
+ * motion as one ground segment (x0, z0, x1, z1), locomotion and other skills apart, and the
+ * solution branch as x, z points. null when the module could not give it (the plan stands).
+ * @param {any} p
+ * @returns {import('./protocol.js').SearchTree | null}
+ */
+function searchTree(p) {
+  let tree;
+  try {
+    tree = parseJsonResult(p.searchTree(), 'searchTree');
+  } catch (err) {
+    if (isFatal(err)) throw err;
+    return null;
+  }
+  const nodes = Array.isArray(tree.nodes) ? tree.nodes : [];
+  /** @type {Record<string, number>} */
+  const skills = {};
+  const isLocomotion = nodes.map((node) => {
+    const skill = String(node?.skill ?? node?.mode ?? 'locomotion');
+    skills[skill] = (skills[skill] ?? 0) + 1;
+    return skill === 'locomotion';
+  });
+  const moving = isLocomotion.filter(Boolean).length;
+  const locomotion = new Float32Array(moving * 4);
+  const manipulation = new Float32Array((nodes.length - moving) * 4);
+  let l = 0;
+  let m = 0;
+  nodes.forEach((node, i) => {
+    const [x0, z0] = node?.from ?? [NaN, NaN];
+    const [x1, z1] = node?.to ?? [NaN, NaN];
+    const out = isLocomotion[i] ? locomotion : manipulation;
+    const at = isLocomotion[i] ? (l += 4) - 4 : (m += 4) - 4;
+    out[at] = x0;
+    out[at + 1] = z0;
+    out[at + 2] = x1;
+    out[at + 3] = z1;
+  });
+  const points = Array.isArray(tree.solution_path) ? tree.solution_path : [];
+  const solution = new Float32Array(points.length * 2);
+  points.forEach((point, i) => {
+    solution[2 * i] = point?.[0] ?? NaN;
+    solution[2 * i + 1] = point?.[1] ?? NaN;
+  });
+  return { nodes: nodes.length, solutions: finiteOr(tree.solutions, 0), skills, locomotion, manipulation, solution };
+}
+
+/** Buffers of a search tree's arrays, for the transfer list. @param {any} tree */
+function treeTransfer(tree) {
+  return tree ? [tree.locomotion.buffer, tree.manipulation.buffer, tree.solution.buffer] : [];
+}
+
+/** @param {unknown} value @param {any} fallback */
+function finiteOr(value, fallback) {
+  return typeof value === 'number' && Number.isFinite(value) ? value : fallback;
+}
+
+// A zero-delay yield (setTimeout would be clamped to 4 ms once nested): the message of a
+// MessageChannel is queued behind the messages that are already waiting, such as a cancel.
+const yieldChannel = new MessageChannel();
+/** @type {(() => void)[]} */
+const yieldWaiters = [];
+yieldChannel.port1.onmessage = () => yieldWaiters.shift()?.();
+
+/** Resolves after the worker has had a chance to handle pending messages. */
+function yieldToEventLoop() {
+  return new Promise((resolve) => {
+    yieldWaiters.push(resolve);
+    yieldChannel.port2.postMessage(null);
+  });
 }
 
 /**
@@ -383,5 +534,5 @@ async function fetchGraphFile(url) {
  * @returns {Progress}
  */
 function progressReporter(requestId) {
-  return (stage, done, total) => self.postMessage({ type: 'progress', requestId, stage, done, total });
+  return (stage, done, total, extra = {}) => self.postMessage({ type: 'progress', requestId, stage, done, total, ...extra });
 }

@@ -3,18 +3,22 @@
 // The page sends one request at a time or several; every request carries a numeric `id`
 // and gets exactly one response with the same `id`:
 //
-//   page → worker   { id, type: 'init' | 'setScene' | 'plan' | 'loadClips', ...fields }
+//   page → worker   { id, type: 'init' | 'setScene' | 'plan' | 'loadClips' | 'cancel', ...fields }
 //   worker → page   { id, ok: true, result }   or   { id, ok: false, error }
 //
-// While a long request runs (`init`, `loadClips`) the worker also posts any number of
-// progress messages for it, before its response (see ProgressMessage below):
+// While a long request runs (`init`, `loadClips`, `plan`) the worker also posts any number
+// of progress messages for it, before its response (see ProgressMessage below):
 //
-//   worker → page   { type: 'progress', requestId, stage, done, total }
+//   worker → page   { type: 'progress', requestId, stage, done, total, ...stage fields }
 //
 // Responses never carry `type`; progress messages never carry `id`.
 //
 // Requests are handled in the order they arrive (the worker queues them), so a `plan`
-// sent after a `setScene` always sees that scene.
+// sent after a `setScene` always sees that scene. The one exception is `cancel`: it is
+// served at once, beside the queue. A plan runs in slices of ~25 ms (planBegin, then
+// planContinue) and the worker reads its messages between slices, so a cancel reaches the
+// running plan within a slice; that plan then fails with reason "cancelled" (an error
+// response with the summary, like any failed plan).
 //
 // Large arrays in results (motion, path, mannequin) are copies of the module's heap views,
 // moved with the postMessage transfer list: the wasm heap itself is never transferred.
@@ -29,12 +33,14 @@ export const RequestType = Object.freeze({
   SET_SCENE: 'setScene',
   PLAN: 'plan',
   LOAD_CLIPS: 'loadClips',
+  CANCEL: 'cancel',
 });
 
 /**
  * Stages named in progress messages, in the order they happen. `init` goes through all of
- * them (LOADING_GRAPH when a graph file is there, then BUILDING_GRAPH only if that file did
- * not fit); `loadClips` skips FETCHING and LOADING_GRAPH (picked files always build).
+ * them but PLANNING (LOADING_GRAPH when a graph file is there, then BUILDING_GRAPH only if
+ * that file did not fit); `loadClips` skips FETCHING and LOADING_GRAPH (picked files always
+ * build); `plan` only has PLANNING.
  */
 export const ProgressStage = Object.freeze({
   /** Fetching the manifest, then its clips and the graph file; done/total count files. */
@@ -47,18 +53,33 @@ export const ProgressStage = Object.freeze({
   BUILDING_GRAPH: 'building graph',
   /** Drawing the graph pictures (planner.graphPlots); one step. */
   DRAWING: 'drawing pictures',
+  /** A plan's search, after each slice that did not finish it (a plan done within its first
+   *  slice reports nothing); done/total are elapsed / time-limit milliseconds, and the
+   *  message also carries PlanningProgress fields. */
+  PLANNING: 'planning',
 });
 
 /**
- * Progress of a running `init` or `loadClips` request. `done` of `total` units of `stage`
- * are finished (0 ≤ done ≤ total); a stage's first message has done 0, its last done = total.
- * Single-step stages (total 1) cannot report anything in between.
+ * Progress of a running `init`, `loadClips` or `plan` request. `done` of `total` units of
+ * `stage` are finished (0 ≤ done ≤ total); for the loading stages a stage's first message
+ * has done 0, its last done = total. Single-step stages (total 1) cannot report anything in
+ * between. `planning` messages add the PlanningProgress fields.
  * @typedef {object} ProgressMessage
  * @property {'progress'} type
  * @property {number} requestId   `id` of the request this is about.
  * @property {string} stage       One of ProgressStage.
  * @property {number} done
  * @property {number} total
+ */
+
+/**
+ * Extra fields of a `planning` progress message (the module's PlanProgress).
+ * @typedef {object} PlanningProgress
+ * @property {number} expansions         Search nodes expanded so far.
+ * @property {number} frontier           Nodes waiting in the frontier.
+ * @property {number | null} bestDistance  Closest any node came to the goal so far, metres.
+ * @property {number} solutions          Solutions found so far (the search is anytime).
+ * @property {number} elapsedMs          Planning time so far, ms.
  */
 
 /**
@@ -102,6 +123,17 @@ export const ProgressStage = Object.freeze({
  */
 
 /**
+ * Cancel plans: the running one (it finishes with reason "cancelled" after its current
+ * slice) and the queued ones (they finish the same way as soon as they begin); only
+ * plan `requestId` when that is given. Answered at once, before the cancelled plans, with
+ * `{cancelled: [their ids]}` (empty when there was no plan to cancel).
+ * @typedef {object} CancelRequest
+ * @property {number} id
+ * @property {'cancel'} type
+ * @property {number} [requestId]  `id` of the one plan request to cancel.
+ */
+
+/**
  * Replace the database with these clips and build the graph (never from a graph file). If any clip fails to load
  * or the graph fails to build, the previous database stays in use.
  * @typedef {object} LoadClipsRequest
@@ -110,7 +142,7 @@ export const ProgressStage = Object.freeze({
  * @property {ClipSource[]} clips
  */
 
-/** @typedef {InitRequest | SetSceneRequest | PlanRequest | LoadClipsRequest} Request */
+/** @typedef {InitRequest | SetSceneRequest | PlanRequest | LoadClipsRequest | CancelRequest} Request */
 
 /**
  * One joint of the database skeleton (from planner.skeletonJson()).
@@ -156,13 +188,30 @@ export const ProgressStage = Object.freeze({
  * @property {number} frames          Number of frames.
  * @property {number} fps             Frames per second of the motion (60).
  * @property {Float32Array} path      Ground path: x, z pairs, one per frame.
+ * @property {SearchTree | null} tree The plan's search tree (null if the module could not give it).
+ */
+
+/**
+ * The search tree of a plan (planner.searchTree(), the paper's Figure 3), compact: every
+ * node's partial motion as its ground projection, one straight segment start → end
+ * (x0, z0, x1, z1 per node, metres), locomotion nodes and those of other skills
+ * (manipulation: reach, open, release, …) in separate arrays. Copies, transferred.
+ * @typedef {object} SearchTree
+ * @property {number} nodes              Number of tree nodes (without the start).
+ * @property {number} solutions          Solutions the search found.
+ * @property {Record<string, number>} skills  Nodes per skill name.
+ * @property {Float32Array} locomotion   4 floats per locomotion node.
+ * @property {Float32Array} manipulation 4 floats per node of any other skill.
+ * @property {Float32Array} solution     The chosen branch: x, z per point, start first (empty without a solution).
  */
 
 /**
  * Error payload of a failed request.
  * @typedef {object} ErrorPayload
  * @property {string} message       Human-readable message (from the module when it produced one).
- * @property {object} [summary]     The PlanSummary, when a plan ran but failed (success:false).
+ * @property {object} [summary]     The PlanSummary, when a plan ran but failed (success:false;
+ *                                  reason "cancelled" after a cancel).
+ * @property {SearchTree | null} [tree]  The failed plan's search tree, when it ran.
  */
 
 /**
