@@ -120,6 +120,7 @@ MotionGraph load_graph(const std::vector<uint8_t>& bytes, const std::string& sou
   if (r.get<uint64_t>() != database_fingerprint(db))
     throw InputError(source, 0, "the graph was built from other motion data than the clips loaded");
   MotionGraph g;
+  g.fps = db.fps;
   GraphParams& p = g.params;
   p.transition_threshold_m = r.get<double>();
   p.window_frames = r.get<int>();

@@ -79,6 +79,7 @@ void LocomotionSkill::expand(const SearchNode& node, std::vector<Expansion>& out
       x.graph_node = edge.to;
       x.pose = placed.compose(track.root.back());
       x.cost = track.length;
+      x.duration_s = (segment.last_frame - segment.first_frame) / graph_.fps;
       x.goal_frames = best_d <= request_.goal_radius ? best_k : -1;
       x.closest_m = best_d;
       x.step.edge = e;

@@ -112,6 +112,7 @@ MotionGraph build_motion_graph(const Database& db, const BodyModel& body, const 
   if (db.clips.empty()) throw InputError("database", 0, "no clips to build a motion graph from");
   MotionGraph g;
   g.params = params;
+  g.fps = db.fps;
   g.feet = find_foot_joints(db.skeleton);
 
   // Features: every foot landing of every clip.

@@ -77,6 +77,7 @@ struct MotionGraph {
   GraphStats stats;
   GraphParams params;
   FootJoints feet;
+  double fps = 60.0;  // of the database's clips
 };
 
 // Builds the graph and prunes it to its largest strongly connected component. Throws

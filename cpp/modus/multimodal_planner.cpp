@@ -149,7 +149,7 @@ MultimodalSearch::MultimodalSearch(const std::vector<Skill*>& skills, const Task
     result.plan_ms = s.elapsed_ms();
     return;
   }
-  s.tree.push_back({{task.start_mode, result.start_node, request.start, 0.0, 0}, -1, {}});
+  s.tree.push_back({{task.start_mode, result.start_node, request.start, 0.0, 0, 0.0}, -1, {}});
   s.open.push({request.heuristic_weight * s.heuristic(request.start), 0});
 }
 
@@ -228,7 +228,8 @@ bool MultimodalSearch::run(double slice_ms) {
           continue;
         }
         const double g = node.g + x.cost;
-        s.tree.push_back({{x.step.mode, x.graph_node, x.pose, g, node.depth + 1}, id, x.step});
+        s.tree.push_back(
+            {{x.step.mode, x.graph_node, x.pose, g, node.depth + 1, node.time_s + x.duration_s}, id, x.step});
         result.tree.push_back({id, x.step.mode, x.step.skill, node.pose.x, node.pose.z, x.pose.x, x.pose.z});
         s.open.push({g + req.heuristic_weight * h, static_cast<int>(s.tree.size()) - 1});
       }

@@ -17,6 +17,7 @@ struct SearchNode {
   GroundPose pose;  // ground pose of the root at the node
   double g;         // cost so far
   int depth;
+  double time_s;  // duration of the motion up to the node
 };
 
 // One partial motion a skill offers: where it leaves the character and how to rebuild it.
@@ -24,6 +25,7 @@ struct Expansion {
   int graph_node;
   GroundPose pose;           // root ground pose at the end
   double cost;               // added to g
+  double duration_s = 0.0;   // added to the motion\'s duration (0 for superimposed layers)
   int goal_frames = -1;      // >= 0: stopping after this many frames ends inside the goal region
   double closest_m = 1e300;  // closest the partial motion comes to the goal
   PlanStep step;             // skill, edge, variant, origin, frames (mode is set by the planner)

@@ -219,6 +219,7 @@ class WaveSkill : public Skill {
   Composition composition() const override { return Composition::Superimpose; }
   void expand(const SearchNode& n, std::vector<Expansion>& out) override {
     if (n.depth < 3) return;  // only after a few steps of walking
+    seen_time_s = std::max(seen_time_s, n.time_s);
     Expansion x;
     x.graph_node = n.graph_node;
     x.pose = n.pose;
@@ -232,6 +233,7 @@ class WaveSkill : public Skill {
     layered_first = first, layered_last = last;
   }
   mutable int layered_first = -1, layered_last = -1;
+  double seen_time_s = 0.0;
 
  private:
   int joint_;
@@ -272,4 +274,7 @@ TEST_CASE("skills: a superimposed partial motion lies on the segment it was plan
   CHECK(o.mode_frames.at("waved") == wave->layered_last - wave->layered_first + 1);
   for (int f = wave->layered_first; f <= wave->layered_last; ++f) CHECK(o.synthesized.step_of_frame[f] >= 0);
   CHECK(o.collisions.frames_in_collision == 0);
+  // Tree nodes carry the motion's time: three or more steps of walking take over a second.
+  CHECK(wave->seen_time_s > 1.0);
+  CHECK(wave->seen_time_s < o.duration_s);
 }
