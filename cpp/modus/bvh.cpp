@@ -55,19 +55,20 @@ class Tokenizer {
   size_t position() const { return pos_; }
   [[noreturn]] void fail(const std::string& message) const { throw InputError(source_, line_, message); }
 
-  // Moves to the start of the next non-empty line and returns it (empty at end of file).
-  std::string next_line() {
+  // Moves to the next non-empty line and gives its range in the text; false at end of file.
+  bool next_line(size_t& begin, size_t& end) {
     while (pos_ < text_.size()) {
       if (text_[pos_] == '\n') ++line_;
-      const size_t start = pos_ + (text_[pos_] == '\n' ? 1 : 0);
-      size_t end = text_.find('\n', start);
+      begin = pos_ + (text_[pos_] == '\n' ? 1 : 0);
+      end = text_.find('\n', begin);
       if (end == std::string::npos) end = text_.size();
-      std::string s = text_.substr(start, end - start);
       pos_ = end;
-      if (s.find_first_not_of(" \t\r") != std::string::npos) return s;
+      for (size_t i = begin; i < end; ++i)
+        if (text_[i] != ' ' && text_[i] != '\t' && text_[i] != '\r') return true;
     }
-    return {};
+    return false;
   }
+  const char* data() const { return text_.c_str(); }
 
  private:
   void skip_space() {
@@ -160,24 +161,39 @@ BvhFile parse_bvh(const std::string& text, const std::string& source) {
 
   const int n = file.channel_count();
   file.values.reserve(static_cast<size_t>(file.frames) * n);
+  size_t begin = 0, end = 0;
   for (int f = 0; f < file.frames; ++f) {
-    const std::string line = tok.next_line();
-    if (line.empty())
+    if (!tok.next_line(begin, end))
       tok.fail("truncated: 'Frames: " + std::to_string(file.frames) + "' but the file ends after " + std::to_string(f) +
                " frames");
     if (f == 0) file.first_motion_line = tok.line();
-    std::istringstream in(line);
-    std::string value;
+    // Numbers are read in place (strtod stops at the white space after each): the motion is
+    // most of a BVH file, and copying every token made parsing slow in WebAssembly.
+    const char* p = tok.data() + begin;
+    const char* const line_end = tok.data() + end;
     int count = 0;
-    while (in >> value) {
-      if (count < n) file.values.push_back(tok.to_number(value, "channel value"));
+    for (;;) {
+      while (p < line_end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
+      if (p >= line_end) break;
+      const char* token_end = p;
+      while (token_end < line_end && *token_end != ' ' && *token_end != '\t' && *token_end != '\r') ++token_end;
+      if (count < n) {
+        errno = 0;
+        char* stop = nullptr;
+        const double v = std::strtod(p, &stop);
+        if (stop != token_end || errno == ERANGE || !std::isfinite(v))
+          file.values.push_back(tok.to_number(std::string(p, token_end), "channel value"));  // throws the message
+        else
+          file.values.push_back(v);
+      }
       ++count;
+      p = token_end;
     }
     if (count != n)
       tok.fail("frame " + std::to_string(f) + " has " + std::to_string(count) + " values, the hierarchy declares " +
                std::to_string(n) + " channels");
   }
-  if (!tok.next_line().empty()) tok.fail("more frames than 'Frames: " + std::to_string(file.frames) + "' declares");
+  if (tok.next_line(begin, end)) tok.fail("more frames than 'Frames: " + std::to_string(file.frames) + "' declares");
   return file;
 }
 
