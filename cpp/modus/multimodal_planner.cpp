@@ -274,10 +274,4 @@ PlanResult plan_multimodal(const std::vector<Skill*>& skills, const Task& task, 
   return search.result();
 }
 
-PlanResult plan_locomotion(const MotionGraph& graph, const Scene& scene, const PlanRequest& request) {
-  // sigma_loc tests bounds against the same search bounds the planner uses.
-  LocomotionSkill locomotion(graph, scene, request);
-  return plan_multimodal({&locomotion}, locomotion_task(), graph, scene, request);
-}
-
 }  // namespace modus

@@ -41,7 +41,4 @@ class MultimodalSearch {
 PlanResult plan_multimodal(const std::vector<Skill*>& skills, const Task& task, const MotionGraph& graph,
                            const Scene& scene, const PlanRequest& request);
 
-// Locomotion only: Sigma = {sigma_loc}, one mode.
-PlanResult plan_locomotion(const MotionGraph& graph, const Scene& scene, const PlanRequest& request);
-
 }  // namespace modus

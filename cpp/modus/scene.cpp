@@ -27,12 +27,6 @@ bool Scene::inside_bounds(double x, double z, double margin) const {
   return x >= min_x + margin && x <= max_x - margin && z >= min_z + margin && z <= max_z - margin;
 }
 
-int Scene::sphere_hit(const Vec3& p, double r) const {
-  for (size_t i = 0; i < boxes.size(); ++i)
-    if (boxes[i].squared_distance(p) < r * r) return static_cast<int>(i);
-  return -1;
-}
-
 double segment_box_squared_distance(const Vec3& a, const Vec3& b, const Box& box) {
   // The distance along a segment to a convex box is convex: ternary search finds its minimum.
   double lo = 0.0, hi = 1.0;

@@ -39,8 +39,6 @@ struct Scene {
   double goal_x = 0, goal_z = 0, goal_radius = 0.25;
 
   bool inside_bounds(double x, double z, double margin) const;
-  // Index of the first box within `r` of point p, or -1.
-  int sphere_hit(const Vec3& p, double r) const;
 };
 
 // Squared distance from segment ab to the box.

@@ -1,7 +1,5 @@
 #include "modus/skeleton.hpp"
 
-#include <algorithm>
-#include <cctype>
 #include <vector>
 
 namespace modus {
@@ -9,17 +7,6 @@ namespace modus {
 int Skeleton::find(const std::string& name) const {
   for (int i = 0; i < size(); ++i)
     if (joints[i].name == name) return i;
-  return -1;
-}
-
-int Skeleton::find_containing(std::initializer_list<const char*> parts) const {
-  for (int i = 0; i < size(); ++i) {
-    std::string lower = joints[i].name;
-    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
-    bool all = true;
-    for (const char* p : parts) all = all && lower.find(p) != std::string::npos;
-    if (all) return i;
-  }
   return -1;
 }
 

@@ -23,8 +23,6 @@ struct Skeleton {
   int size() const { return static_cast<int>(joints.size()); }
   // Index of the joint named `name`, or -1.
   int find(const std::string& name) const;
-  // The first joint whose lower-case name contains every one of `parts`, or -1.
-  int find_containing(std::initializer_list<const char*> parts) const;
 };
 
 // World positions (and optionally world rotations) of every joint for one pose given by the

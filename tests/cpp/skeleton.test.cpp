@@ -65,9 +65,8 @@ TEST_CASE("fk: BVH channel order is respected") {
   CHECK((xyz * Vec3::UnitX() - Vec3(0, 1, 0)).norm() < 1e-12);
 }
 
-TEST_CASE("skeleton: joints are found by name parts") {
+TEST_CASE("skeleton: joints are found by name") {
   const BvhFile f = parse_bvh(test::read_text(test::repo_path("tests/fixtures/tiny.bvh")), "tiny.bvh");
   CHECK(f.skeleton.find("Head") == 2);
   CHECK(f.skeleton.find("Nope") == -1);
-  CHECK(f.skeleton.find_containing({"left", "leg"}) == 3);
 }
