@@ -6,3 +6,8 @@ add_executable(modus_tests ${MODUS_TEST_SOURCES})
 target_link_libraries(modus_tests PRIVATE modus_core Catch2::Catch2)
 target_compile_definitions(modus_tests PRIVATE MODUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(modus_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+if(MODUS_SANITIZE)
+  # GCC 12 with ASan reports a false "maybe uninitialized" inside libstdc++'s <regex>, which
+  # Catch2 includes; it is not in our code.
+  target_compile_options(modus_tests PRIVATE -Wno-maybe-uninitialized)
+endif()

@@ -13,6 +13,17 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The whole of `text` as a number (no trailing characters), or false.
+inline bool parse_double(const std::string& text, double& out) {
+  size_t used = 0;
+  try {
+    out = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return used > 0 && used == text.size();
+}
+
 class Arguments {
  public:
   // `valued` lists the options that take a value; any other `--x` is a flag.
@@ -47,14 +58,8 @@ class Arguments {
   double number(const std::string& name, double fallback, double lo, double hi) const {
     if (!has(name)) return fallback;
     const std::string v = value(name, "");
-    size_t used = 0;
     double d = 0;
-    try {
-      d = std::stod(v, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != v.size() || !(d >= lo && d <= hi))
+    if (!parse_double(v, d) || !(d >= lo && d <= hi))
       throw UsageError("--" + name + " must be a number from " + std::to_string(lo) + " to " + std::to_string(hi) +
                        ", not '" + v + "'");
     return d;

@@ -111,14 +111,8 @@ modus::GraphParams graph_params(const Arguments& args) {
       std::stringstream in(list);
       std::string item;
       while (std::getline(in, item, ',')) {
-        size_t used = 0;
         double v = 0;
-        try {
-          v = std::stod(item, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used == 0 || used != item.size() || !(std::abs(v) <= 10.0))
+        if (!modus::cli::parse_double(item, v) || !(std::abs(v) <= 10.0))
           throw UsageError("--deform-angles takes degrees (at most 10) separated by commas, or none; not '" + item +
                            "'");
         p.deformation_angles_deg.push_back(v);
@@ -194,13 +188,10 @@ int command_plan(const Arguments& args) {
   if (args.has("goal")) {
     const std::string g = args.value("goal", "");
     const size_t comma = g.find(',');
-    try {
-      if (comma == std::string::npos) throw std::invalid_argument(g);
-      request.goal_x = std::stod(g.substr(0, comma));
-      request.goal_z = std::stod(g.substr(comma + 1));
-    } catch (const std::exception&) {
+    if (comma == std::string::npos || !modus::cli::parse_double(g.substr(0, comma), request.goal_x) ||
+        !modus::cli::parse_double(g.substr(comma + 1), request.goal_z) || !std::isfinite(request.goal_x) ||
+        !std::isfinite(request.goal_z))
       throw UsageError("--goal takes X,Z in metres, not '" + g + "'");
-    }
   }
   const modus::PlanOutcome& outcome = session.plan(request);
   const nlohmann::json j = modus::plan_summary_json(session);

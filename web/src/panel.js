@@ -97,13 +97,7 @@ export class Panel {
     if (typeof bestDistance === 'number' && Number.isFinite(bestDistance)) parts.push(`best ${fmt(bestDistance, 2)} m`);
     if (typeof solutions === 'number' && solutions > 0) parts.push(`${fmt(solutions, 0)} found`);
     parts.push(`${fmt((elapsedMs ?? done) / 1000, 1)} s`);
-    this.progressText.textContent = parts.join(' · ');
-    this.progressTrack.classList.remove('indeterminate');
-    this.progressFill.style.width = `${(fraction * 100).toFixed(1)}%`;
-    this.progressTrack.setAttribute('aria-label', 'Planning time used');
-    this.progressTrack.setAttribute('aria-valuenow', String(Math.round(fraction * 100)));
-    this.progressTrack.setAttribute('aria-valuetext', this.progressText.textContent);
-    this.progress.hidden = false;
+    this._showBar('Planning time used', fraction, parts.join(' · '));
   }
 
   /** A short note under the status line (e.g. "Cancelled."), until the next action. @param {string} text */
@@ -147,13 +141,21 @@ export class Panel {
     const counted = total > 1;
     const fraction = total > 0 ? Math.min(Math.max(done / total, 0), 1) : 0;
     const indeterminate = !counted && fraction < 1;
-    this.progressText.textContent = counted ? `${stage} ${done} / ${total}` : `${stage}…`;
-    this.progressTrack.setAttribute('aria-label', 'Loading');
-    this.progressTrack.classList.toggle('indeterminate', indeterminate);
-    this.progressFill.style.width = indeterminate ? '' : `${(fraction * 100).toFixed(1)}%`;
-    if (indeterminate) this.progressTrack.removeAttribute('aria-valuenow');
+    this._showBar('Loading', indeterminate ? null : fraction, counted ? `${stage} ${done} / ${total}` : `${stage}…`);
+  }
+
+  /**
+   * The progress bar and its text; a null fraction is a moving (indeterminate) bar.
+   * @param {string} label @param {number | null} fraction @param {string} text
+   */
+  _showBar(label, fraction, text) {
+    this.progressText.textContent = text;
+    this.progressTrack.setAttribute('aria-label', label);
+    this.progressTrack.classList.toggle('indeterminate', fraction === null);
+    this.progressFill.style.width = fraction === null ? '' : `${(fraction * 100).toFixed(1)}%`;
+    if (fraction === null) this.progressTrack.removeAttribute('aria-valuenow');
     else this.progressTrack.setAttribute('aria-valuenow', String(Math.round(fraction * 100)));
-    this.progressTrack.setAttribute('aria-valuetext', this.progressText.textContent);
+    this.progressTrack.setAttribute('aria-valuetext', text);
     this.progress.hidden = false;
   }
 
