@@ -17,15 +17,8 @@ std::string replace(std::string s, const std::string& from, const std::string& t
   return s.replace(at, from.size(), to);
 }
 
-// The message of the InputError that parsing `text` throws.
 std::string parse_error(const std::string& text) {
-  try {
-    parse_bvh(text, "bad.bvh");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  FAIL("no error for malformed BVH");
-  return "";
+  return test::input_error_of([&] { parse_bvh(text, "bad.bvh"); });
 }
 
 }  // namespace

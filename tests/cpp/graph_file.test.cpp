@@ -64,12 +64,7 @@ TEST_CASE("graph file: wrong files are refused with a reason") {
   const PlanningSession& s = test::default_session();
   std::vector<uint8_t> bytes = save_graph(s.graph(), s.database());
   auto error_of = [&](const std::vector<uint8_t>& b) {
-    try {
-      load_graph(b, "g.bin", s.database(), s.body());
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return test::input_error_of([&] { load_graph(b, "g.bin", s.database(), s.body()); });
   };
   CHECK_THAT(error_of({'n', 'o', 'p', 'e', 0, 0, 0, 0, 0, 0, 0, 0}), Catch::Contains("not a Modus graph file"));
   CHECK_THAT(error_of(std::vector<uint8_t>(bytes.begin(), bytes.begin() + bytes.size() / 2)), Catch::Contains("g.bin"));

@@ -9,13 +9,7 @@ using namespace modus;
 
 namespace {
 std::string error_of(const std::string& text) {
-  try {
-    parse_scene_json(text, "s.json");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  FAIL("no error");
-  return "";
+  return test::input_error_of([&] { parse_scene_json(text, "s.json"); });
 }
 const char* kMinimal = R"({"start": {"position": [0, 0]}, "goal": {"position": [1, 2]}})";
 }  // namespace

@@ -20,12 +20,7 @@ const char* kDoor = R"({"task": {
     {"skill": "release", "from": ["open"], "to": "release"}]}})";
 
 std::string error_of(const std::string& text) {
-  try {
-    parse_task_json(text, "t.json", kSkills);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
+  return test::input_error_of([&] { parse_task_json(text, "t.json", kSkills); });
 }
 }  // namespace
 

@@ -1,16 +1,30 @@
 // Shared by the tests: reading files of the repository and the default database.
 #pragma once
 
+#include <catch2/catch.hpp>
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
 
+#include "modus/input_error.hpp"
 #include "modus/manifest_json.hpp"
 #include "modus/planning_session.hpp"
 #include "modus/scene_json.hpp"
 
 namespace modus::test {
+
+// The message of the InputError that `call` throws; fails the test when it throws none.
+template <class Call>
+std::string input_error_of(Call call) {
+  try {
+    call();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  FAIL("no InputError for bad input");
+  return "";
+}
 
 inline std::string repo_path(const std::string& relative) { return std::string(MODUS_SOURCE_DIR) + "/" + relative; }
 
