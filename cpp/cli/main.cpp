@@ -39,7 +39,7 @@ const char* kUsage = R"(usage:
               [--deform-quality M2] [--out GRAPH] [--plot DIR] [--json]
   modus plan SCENE.json [--bvh FILE ...] [--manifest FILE] [--graph GRAPH] [--seed N] [--time-limit SECONDS]
              [--goal X,Z] [--solutions N] [--cull-max N] [--cull-cell M] [--no-culling] [--no-deformations]
-             [--progress] [--tree-out FILE] [--bvh-out FILE] [--json]
+             [--progress] [--tree-out FILE] [--bvh-out FILE] [--out FILE] [--json]
   modus mannequin --out FILE.glb [--bvh FILE ...] [--manifest FILE]
   modus help
 
@@ -197,6 +197,8 @@ int command_plan(const Arguments& args) {
   const nlohmann::json j = modus::plan_summary_json(session);
 
   if (args.has("tree-out")) write_file(args.value("tree-out", ""), modus::search_tree_json(session).dump() + "\n");
+  if (outcome.result.success && args.has("out"))
+    write_file(args.value("out", ""), modus::plan_json(session).dump() + "\n");
   if (outcome.result.success && args.has("bvh-out")) {
     const modus::BvhFile file = modus::export_bvh(session.database().skeleton, outcome.synthesized.motion);
     write_file(args.value("bvh-out", ""), modus::write_bvh(file));
@@ -238,10 +240,10 @@ int main(int argc, char** argv) {
     };
     if (command == "graph") return command_graph(Arguments(argc, argv, 2, with({"out", "plot"}), {"json"}));
     if (command == "plan")
-      return command_plan(
-          Arguments(argc, argv, 2,
-                    with({"seed", "time-limit", "bvh-out", "goal", "solutions", "cull-max", "cull-cell", "tree-out"}),
-                    {"json", "progress", "no-culling", "no-deformations"}));
+      return command_plan(Arguments(
+          argc, argv, 2,
+          with({"seed", "time-limit", "bvh-out", "out", "goal", "solutions", "cull-max", "cull-cell", "tree-out"}),
+          {"json", "progress", "no-culling", "no-deformations"}));
     if (command == "mannequin") return command_mannequin(Arguments(argc, argv, 2, with({"out"}), {}));
     if (command == "help" || command == "--help" || command == "-h") {
       std::cout << kUsage;

@@ -125,13 +125,14 @@ ArmIkResult solve_arm_ik(const Skeleton& s, const ArmChain& arm, const Vec3& roo
 
 ArmIkResult solve_arm_ik_search(const Skeleton& s, const ArmChain& arm, const Vec3& root_position, const Quat* pose,
                                 const Vec3& target, const Quat& hand_orientation,
-                                const std::function<bool(const Quat*)>& collides, double step) {
+                                const std::function<bool(const Quat*)>& collides, double step, double center,
+                                double range) {
   std::vector<Quat> trial(pose, pose + s.size());
   ArmIkResult first;
   bool saw_limit = false, saw_collision = false;
-  const int n = std::max(1, static_cast<int>(std::ceil(kPi / step)));
+  const int n = std::max(1, static_cast<int>(std::ceil(range / step)));
   for (int i = 0; i <= 2 * n; ++i) {
-    const double swivel = (i % 2 ? 1.0 : -1.0) * ((i + 1) / 2) * step;  // 0, +s, -s, +2s, ...
+    const double swivel = center + (i % 2 ? 1.0 : -1.0) * ((i + 1) / 2) * step;  // c, c+s, c-s, c+2s, ...
     ArmIkResult r = solve_arm_ik(s, arm, root_position, pose, target, hand_orientation, swivel);
     if (i == 0) first = r;
     if (r.status == IkStatus::Unreachable) return r;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "modus/blend.hpp"
 #include "modus/random.hpp"
@@ -13,7 +15,7 @@ int start_node_for_seed(const MotionGraph& graph, uint64_t seed) {
   return rng.below(static_cast<int>(graph.nodes.size()));
 }
 
-bool track_collides(const SegmentTrack& t, const GroundPose& origin_pose, const Scene& scene, double margin,
+bool track_collides(const SegmentTrack& t, const GroundPose& origin_pose, const std::vector<Box>& boxes, double margin,
                     const Vec3& entry_shift, int blend_frames) {
   const GroundFrame origin(origin_pose);
   const size_t per_frame = t.radii.size();
@@ -21,7 +23,7 @@ bool track_collides(const SegmentTrack& t, const GroundPose& origin_pose, const 
     const double w = blend_frames > 0 ? transition_fade(static_cast<double>(t.sample_frames[s]) / blend_frames) : 0.0;
     const Vec3 shift = w * entry_shift;
     const Vec3 c = origin.apply(t.sample_centers[s] + shift);
-    for (const Box& box : scene.boxes) {
+    for (const Box& box : boxes) {
       // Only boxes whose footprint comes within the sample's bounding circle need the point tests.
       const double reach = t.sample_radii[s] + margin;
       if (planar_length(c.x() - box.center_x, c.z() - box.center_z) > reach + box.bounding_radius()) continue;
@@ -36,27 +38,56 @@ bool track_collides(const SegmentTrack& t, const GroundPose& origin_pose, const 
 }
 
 LocomotionSkill::LocomotionSkill(const MotionGraph& graph, const Scene& scene, const PlanRequest& request,
+                                 WorldStates& worlds, int max_children)
+    : graph_(graph), scene_(scene), request_(request), worlds_(&worlds), max_children_(max_children) {}
+
+LocomotionSkill::LocomotionSkill(const MotionGraph& graph, const Scene& scene, const PlanRequest& request,
                                  int max_children)
-    : graph_(graph), scene_(scene), request_(request), max_children_(max_children) {}
+    : graph_(graph),
+      scene_(scene),
+      request_(request),
+      own_worlds_(std::make_unique<WorldStates>(scene)),
+      worlds_(own_worlds_.get()),
+      max_children_(max_children) {}
+
+EdgeMove edge_move(const MotionGraph& graph, const GroundPose& from, int e, int variant) {
+  const GraphEdge& edge = graph.edges[e];
+  const Segment& segment = graph.segments[edge.segment];
+  EdgeMove m;
+  m.step.edge = e;
+  m.step.variant = variant;
+  m.step.origin = GroundFrame(from).compose(edge.entry);
+  m.step.frames = segment.last_frame - segment.first_frame;
+  m.track = &segment.variant_track(variant);
+  m.end = GroundFrame(m.step.origin).compose(m.track->root.back());
+  m.entry_shift = Vec3(-edge.entry.x, 0.0, -edge.entry.z);
+  m.blend_frames = edge.is_transition() ? std::min(graph.params.blend_frames, m.step.frames) : 0;
+  m.length_m = m.track->length;
+  m.duration_s = m.step.frames / graph.fps;
+  return m;
+}
 
 void LocomotionSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
-  const GroundFrame frame(node.pose);
+  const std::vector<Box>& obstacles = worlds_->obstacles(node.world);
   const auto& edges = graph_.out_edges[node.graph_node];
   const size_t count = max_children_ > 0 ? std::min(edges.size(), static_cast<size_t>(max_children_)) : edges.size();
   for (size_t i = 0; i < count; ++i) {
     const int e = edges[i];
-    const GraphEdge& edge = graph_.edges[e];
-    const Segment& segment = graph_.segments[edge.segment];
-    const GroundPose origin = frame.compose(edge.entry);
-    const GroundFrame placed(origin);
-    // The previous root, seen from the segment's first root: the body fades from there.
-    const Vec3 entry_shift(-edge.entry.x, 0.0, -edge.entry.z);
-    const int blend =
-        edge.is_transition() ? std::min(graph_.params.blend_frames, segment.last_frame - segment.first_frame) : 0;
+    const Segment& segment = graph_.segments[graph_.edges[e].segment];
     const int variants = request_.use_deformations ? segment.variants() : 1;
     for (int v = 0; v < variants; ++v) {
-      const SegmentTrack& track = segment.variant_track(v);
-      if (track_collides(track, origin, scene_, request_.collision_margin_m, entry_shift, blend)) continue;
+      const EdgeMove move = edge_move(graph_, node.pose, e, v);
+      const SegmentTrack& track = *move.track;
+      const GroundFrame placed(move.step.origin);
+      const int blend = move.blend_frames;
+      const Vec3& entry_shift = move.entry_shift;
+      if (track_collides(track, move.step.origin, obstacles, request_.collision_margin_m, entry_shift, blend)) {
+        if (getenv("MODUS_DEBUG6") && node.mode == 3)
+          for (const Box& b : obstacles)
+            if (track_collides(track, move.step.origin, {b}, request_.collision_margin_m, entry_shift, blend))
+              fprintf(stderr, "loc hit %s\n", b.name.c_str());
+        continue;
+      }
       bool inside = true;
       for (int k : track.sample_frames) {
         double x, z;
@@ -76,16 +107,13 @@ void LocomotionSkill::expand(const SearchNode& node, std::vector<Expansion>& out
         if (d < best_d) best_d = d, best_k = k;
       }
       Expansion x;
-      x.graph_node = edge.to;
-      x.pose = placed.compose(track.root.back());
-      x.cost = track.length;
-      x.duration_s = (segment.last_frame - segment.first_frame) / graph_.fps;
+      x.graph_node = graph_.edges[e].to;
+      x.pose = move.end;
+      x.cost = move.length_m;
+      x.duration_s = move.duration_s;
       x.goal_frames = best_d <= request_.goal_radius ? best_k : -1;
       x.closest_m = best_d;
-      x.step.edge = e;
-      x.step.variant = v;
-      x.step.origin = origin;
-      x.step.frames = segment.last_frame - segment.first_frame;
+      x.step = move.step;
       out.push_back(x);
     }
   }

@@ -4,16 +4,22 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 
 #include "modus/motion_graph.hpp"
 #include "modus/plan_types.hpp"
 #include "modus/scene.hpp"
 #include "modus/skill.hpp"
+#include "modus/world_state.hpp"
 
 namespace modus {
 
 class LocomotionSkill : public Skill {
  public:
+  // The door leaves are obstacles as they stand at each node (in `worlds`).
+  LocomotionSkill(const MotionGraph& graph, const Scene& scene, const PlanRequest& request, WorldStates& worlds,
+                  int max_children = 0);
+  // Without skills that change the world: the doors stay closed.
   LocomotionSkill(const MotionGraph& graph, const Scene& scene, const PlanRequest& request, int max_children = 0);
   std::string name() const override { return "locomotion"; }
   void expand(const SearchNode& node, std::vector<Expansion>& out) override;
@@ -22,8 +28,22 @@ class LocomotionSkill : public Skill {
   const MotionGraph& graph_;
   const Scene& scene_;
   const PlanRequest& request_;
+  std::unique_ptr<WorldStates> own_worlds_;
+  WorldStates* worlds_;
   int max_children_;  // j: out-edges per expansion, 0 for all
 };
+
+// One out-edge of a graph node taken from a ground pose, in one of its variants: the step as
+// the plan records it, where it ends, and how the body fades in from the previous segment.
+struct EdgeMove {
+  PlanStep step;
+  GroundPose end;
+  const SegmentTrack* track;
+  Vec3 entry_shift;  // the previous root, seen from the segment's first root
+  int blend_frames;
+  double length_m, duration_s;
+};
+EdgeMove edge_move(const MotionGraph& graph, const GroundPose& from, int edge, int variant);
 
 // The start node the seed picks.
 int start_node_for_seed(const MotionGraph& graph, uint64_t seed);
@@ -31,7 +51,7 @@ int start_node_for_seed(const MotionGraph& graph, uint64_t seed);
 // True when the segment's body samples, placed at `origin`, come within the margin of a box.
 // `entry_shift` (segment frame) is where the previous root stands relative to the segment's
 // first root: synthesis fades the body from there over `blend_frames`, and so does the test.
-bool track_collides(const SegmentTrack& track, const GroundPose& origin, const Scene& scene, double margin,
+bool track_collides(const SegmentTrack& track, const GroundPose& origin, const std::vector<Box>& boxes, double margin,
                     const Vec3& entry_shift = Vec3::Zero(), int blend_frames = 0);
 
 }  // namespace modus

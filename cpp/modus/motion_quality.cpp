@@ -4,32 +4,42 @@
 #include <limits>
 #include <vector>
 
+#include "modus/self_collision.hpp"
+
 namespace modus {
 
-CollisionReport check_collisions(const Skeleton& s, const BodyModel& body, const Scene& scene, const Motion& motion) {
+CollisionReport check_collisions(const Skeleton& s, const BodyModel& body, const Scene& scene, const Motion& motion,
+                                 const std::vector<std::vector<double>>& door_angles) {
   CollisionReport report;
   std::vector<Vec3> wp(s.size());
   std::vector<Quat> wr(s.size());
+  std::vector<Vec3> points;
+  const std::vector<CapsulePair> pairs = self_collision_pairs(s, body);
+  std::vector<Box> obstacles = scene.boxes;
   for (int f = 0; f < motion.frames(); ++f) {
+    obstacles.resize(scene.boxes.size());
+    for (size_t d = 0; d < scene.doors.size(); ++d)
+      obstacles.push_back(scene.doors[d].leaf_box(d < door_angles.size() ? door_angles[d][f] : 0.0));
     forward_kinematics(s, motion.root_positions[f], motion.pose(f), wp.data(), wr.data());
+    capsule_points(s, body, wp.data(), wr.data(), points);
     bool hit = false;
-    for (const Capsule& c : body.capsules) {
-      Vec3 a, b;
-      capsule_endpoints(s, c, wp.data(), wr.data(), a, b);
-      const Vec3 mid = 0.5 * (a + b);
-      const double reach = 0.5 * (b - a).norm() + c.radius;
-      for (const Box& box : scene.boxes) {
-        // Far from the footprint or above the box: no contact possible.
-        if (box.footprint_distance(mid.x(), mid.z()) > reach || mid.y() - reach > box.height) continue;
-        if (segment_box_squared_distance(a, b, box) < c.radius * c.radius) {
+    for (size_t c = 0; c < body.capsules.size() && !hit; ++c)
+      for (const Box& box : obstacles)
+        if (capsule_touches(points[2 * c], points[2 * c + 1], body.capsules[c].radius, box)) {
           if (report.first_frame < 0) report.first_frame = f, report.first_box = box.name;
           hit = true;
           break;
         }
-      }
-      if (hit) break;
-    }
     report.frames_in_collision += hit;
+    const int pair = self_collision(body, pairs, points);
+    if (pair >= 0) {
+      if (report.self_collision_frames == 0) {
+        report.first_self_frame = f;
+        report.first_self_pair = s.joints[body.capsules[pairs[pair].a].joint_a].name + " / " +
+                                 s.joints[body.capsules[pairs[pair].b].joint_a].name;
+      }
+      report.self_collision_frames++;
+    }
   }
   return report;
 }

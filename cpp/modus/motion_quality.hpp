@@ -15,12 +15,17 @@ namespace modus {
 struct CollisionReport {
   int frames_in_collision = 0;
   int first_frame = -1;
-  std::string first_box;  // the box the first collision touches
+  std::string first_box;          // the box the first collision touches
+  int self_collision_frames = 0;  // frames where an arm goes into the torso or a leg
+  int first_self_frame = -1;
+  std::string first_self_pair;
 };
 
-// Every frame, every capsule against every box (exact segment-to-box distance).
+// Every frame, every capsule against every box and every door leaf at its angle of the frame
+// (door_angles[door][frame]; doors without a track stay closed), exact segment-to-box
+// distance; and the arms against the body (self_collision_pairs).
 CollisionReport check_collisions(const Skeleton& skeleton, const BodyModel& body, const Scene& scene,
-                                 const Motion& motion);
+                                 const Motion& motion, const std::vector<std::vector<double>>& door_angles = {});
 
 // Foot sliding: how far the heel and toe joints move over the floor while they are on it (below
 // their lowest height in the database plus a tolerance, at both ends of a frame step). One

@@ -16,13 +16,21 @@ struct SynthesizedMotion {
   std::vector<int> step_of_frame;  // which plan step made each frame (-1 for the first frame)
 };
 
-// Appends the locomotion steps; superimposed steps are left to their skills (see
-// superimposed_range).
+// Appends the steps' frames; the layers of superimposed steps are left to their skills (see
+// layer_range).
 SynthesizedMotion synthesize_plan(const Database& db, const MotionGraph& graph, const PlanResult& plan,
                                   const GroundPose& start);
 
-// Frames [first, last] of the appended step a superimposed step `s` lies on (the nearest
-// appended step before it), or false when there is none.
-bool superimposed_range(const SynthesizedMotion& motion, const PlanResult& plan, int s, int& first, int& last);
+// The source frame of a graph node, placed at a ground pose: where a partial motion ending at
+// the node leaves the character.
+Motion node_frame(const Database& db, const MotionGraph& graph, int graph_node, const GroundPose& pose);
+
+// Appends the frames of one step after the last frame of `out`: the graph edge's segment
+// faded in from that frame, or (edge -1) that frame held.
+void append_step_frames(const Database& db, const MotionGraph& graph, const PlanStep& step, Motion& out);
+
+// The frames a step's layer goes on: its own when appended; when superimposed, those of the
+// appended step it lies on (the nearest before it). False when there are none.
+bool layer_range(const SynthesizedMotion& motion, const PlanResult& plan, int s, int& first, int& last);
 
 }  // namespace modus

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <queue>
 #include <stdexcept>
@@ -18,9 +19,8 @@ namespace modus {
 namespace {
 
 struct TreeNode {
-  SearchNode node;
+  SearchNode node;  // node.step: the partial motion that led here
   int parent;
-  PlanStep step;  // the partial motion that led here
 };
 
 // Frontier entry. f is kept in whole micrometres: costs that differ only by rounding (a
@@ -39,13 +39,25 @@ uint64_t cell_key(double x, double z, double cell) {
   return (static_cast<uint64_t>(ix) << 28) ^ static_cast<uint64_t>(iz);
 }
 
-uint64_t state_key(int mode, int node, const GroundPose& p, double cell, double heading_bin) {
+// Grid culling counts nodes per floor cell, mode and heading quadrant: a crowd walking one way
+// past a cell does not crowd out the few that face another way (toward a door, say).
+uint64_t cull_key(int mode, const GroundPose& p, double cell) {
+  const auto quadrant = static_cast<uint64_t>(std::floor((p.heading + kPi) / (kPi / 2.0))) & 3;
+  return cell_key(p.x, p.z, cell) ^ (static_cast<uint64_t>(mode) << 58) ^ (quadrant << 56);
+}
+
+uint64_t state_key(int mode, int node, uint64_t world, const GroundPose& p, double cell, double heading_bin) {
   const auto ix = static_cast<int64_t>(std::floor(p.x / cell)) & 0xFFFFF;
   const auto iz = static_cast<int64_t>(std::floor(p.z / cell)) & 0xFFFFF;
   const auto ih = static_cast<int64_t>(std::floor((p.heading + kPi) / heading_bin)) & 0x3FF;
   return (static_cast<uint64_t>(mode) << 58) ^ (static_cast<uint64_t>(node) << 50) ^ (static_cast<uint64_t>(ix) << 30) ^
-         (static_cast<uint64_t>(iz) << 10) ^ static_cast<uint64_t>(ih);
+         (static_cast<uint64_t>(iz) << 10) ^ static_cast<uint64_t>(ih) ^ (world * 0x9e3779b97f4a7c15ULL);
 }
+
+// Behind doors left open the heuristic's floor keeps half a body's width from every box, so
+// that a gap the body cannot pass reads as closed (and the search does not flood the room in
+// front of a door opened too little).
+constexpr double kSettledInflate = 0.25;
 
 // A number for messages: "2.6", "0.25", "10".
 std::string short_number(double v) {
@@ -94,8 +106,9 @@ std::string precheck(const Scene& scene, const PlanRequest& req) {
 struct MultimodalSearch::State {
   using Clock = std::chrono::steady_clock;
   State(const std::vector<Skill*>& skill_set, const Task& t, const MotionGraph& g, const Scene& given_scene,
-        const PlanRequest& r)
-      : task(t),
+        const PlanRequest& r, const WorldStates* w)
+      : worlds(w),
+        task(t),
         graph(g),
         req(r),
         scene(with_search_bounds(given_scene, r)),
@@ -108,11 +121,50 @@ struct MultimodalSearch::State {
       skills.push_back(*it);
     }
     for (size_t m = 0; m < task.modes.size(); ++m) lambda.push_back(task.activated(static_cast<int>(m)));
+    // Fewest mode changes from each mode to the goal mode, over tau (breadth first, backwards).
+    modes_left.assign(task.modes.size(), -1);
+    modes_left[task.goal_mode] = 0;
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (size_t m = 0; m < task.modes.size(); ++m)
+        for (int n : task.next[m])
+          if (modes_left[n] >= 0 && static_cast<int>(m) != n &&
+              (modes_left[m] < 0 || modes_left[n] + 1 < modes_left[m])) {
+            modes_left[m] = modes_left[n] + 1;
+            grew = true;
+          }
+    }
     heading_bin = deg_to_rad(req.closed_heading_deg);
   }
   double elapsed_ms() const { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-  double heuristic(const GroundPose& p) const { return std::max(0.0, floor.at(p.x, p.z) - req.goal_radius); }
+  double heuristic(const GroundPose& p, int world = 0, int mode = -1) const {
+    const int left = mode < 0 ? 0 : modes_left[mode];
+    if (left < 0) return std::numeric_limits<double>::infinity();
+    return std::max(0.0, floor_of(world).at(p.x, p.z) - req.goal_radius) + left * req.mode_change_cost_m;
+  }
+  // The walking distance with the leaves a world state leaves settled, shared by the states
+  // whose leaves stand alike (to a tenth of a degree).
+  const FloorDistance& floor_of(int world) const {
+    if (world == 0 || !worlds) return floor;
+    const std::vector<Box> leaves = worlds->settled_leaves(world);
+    if (leaves.empty()) return floor;
+    uint64_t key = 1469598103934665603ULL;
+    for (const Box& b : leaves)
+      for (double v : {b.center_x, b.center_z, b.yaw})
+        key = (key ^ static_cast<uint64_t>(std::llround(v * 1e3) + (1LL << 40))) * 1099511628211ULL;
+    auto it = floors.find(key);
+    if (it == floors.end()) {
+      Scene with = scene;
+      with.boxes.insert(with.boxes.end(), leaves.begin(), leaves.end());
+      it = floors
+               .emplace(key, std::make_unique<FloorDistance>(with, req.goal_x, req.goal_z, req.floor_cell_m,
+                                                             kSettledInflate))
+               .first;
+    }
+    return *it->second;
+  }
 
+  const WorldStates* worlds;
   const Task& task;
   const MotionGraph& graph;
   const PlanRequest req;
@@ -122,6 +174,7 @@ struct MultimodalSearch::State {
   const Clock::time_point t0;
   std::vector<Skill*> skills;
   std::vector<std::vector<int>> lambda;
+  std::vector<int> modes_left;  // -1: the goal mode cannot follow
   double heading_bin = 0;
 
   PlanResult result;
@@ -129,14 +182,15 @@ struct MultimodalSearch::State {
   std::priority_queue<Open, std::vector<Open>, std::greater<Open>> open;
   std::unordered_set<uint64_t> closed;
   std::unordered_map<uint64_t, int> per_cell;
+  mutable std::unordered_map<uint64_t, std::unique_ptr<FloorDistance>> floors;
   std::vector<Expansion> children;
   bool any_child = false, done = false, cancel_requested = false;
   double last_progress = 0.0;
 };
 
 MultimodalSearch::MultimodalSearch(const std::vector<Skill*>& skills, const Task& task, const MotionGraph& graph,
-                                   const Scene& scene, const PlanRequest& request)
-    : s_(std::make_unique<State>(skills, task, graph, scene, request)) {
+                                   const Scene& scene, const PlanRequest& request, const WorldStates* worlds)
+    : s_(std::make_unique<State>(skills, task, graph, scene, request, worlds)) {
   State& s = *s_;
   PlanResult& result = s.result;
   result.start_node = start_node_for_seed(graph, request.seed);
@@ -149,8 +203,9 @@ MultimodalSearch::MultimodalSearch(const std::vector<Skill*>& skills, const Task
     result.plan_ms = s.elapsed_ms();
     return;
   }
-  s.tree.push_back({{task.start_mode, result.start_node, request.start, 0.0, 0, 0.0}, -1, {}});
-  s.open.push({request.heuristic_weight * s.heuristic(request.start), 0});
+  for (const TaskSkill& k : task.skills) result.skills.push_back({k.skill});
+  s.tree.push_back({{task.start_mode, result.start_node, request.start, 0.0, 0, 0.0, 0, {}, request.start}, -1});
+  s.open.push({request.heuristic_weight * s.heuristic(request.start, 0, task.start_mode), 0});
 }
 
 MultimodalSearch::~MultimodalSearch() = default;
@@ -205,7 +260,19 @@ bool MultimodalSearch::run(double slice_ms) {
       }
       result.skill_calls++;
       s.children.clear();
+      const double t0 = s.elapsed_ms();
       skill->expand(node, s.children);
+      SkillStats& stats = result.skills[k];
+      stats.calls++;
+      stats.children += static_cast<long>(s.children.size());
+      stats.ms += s.elapsed_ms() - t0;
+      if (getenv("MODUS_DEBUG4") && node.mode >= 3)
+        fprintf(stderr, "expand mode %d door %.0f skill %s at %.2f %.2f h %.0f children %zu g %.2f h %.2f\n", node.mode,
+                s.worlds && !s.worlds->operator[](node.world).door_angles.empty()
+                    ? rad_to_deg(s.worlds->operator[](node.world).door_angles[0])
+                    : -1.0,
+                skill->name().c_str(), node.pose.x, node.pose.z, rad_to_deg(node.pose.heading), s.children.size(),
+                node.g, s.heuristic(node.pose, node.world));
       int best_goal = -1;  // this expansion's cheapest child that ends in the goal
       for (size_t c = 0; c < s.children.size(); ++c) {
         Expansion& x = s.children[c];
@@ -218,19 +285,29 @@ bool MultimodalSearch::run(double slice_ms) {
           if (best_goal < 0 || x.cost < s.children[best_goal].cost) best_goal = static_cast<int>(c);
           continue;
         }
-        if (!s.closed.insert(state_key(x.step.mode, x.graph_node, x.pose, req.closed_cell_m, s.heading_bin)).second)
+        const int world = x.world >= 0 ? x.world : node.world;
+        const uint64_t world_key = s.worlds && world > 0 ? s.worlds->signature(world) : 0;
+        if (!s.closed.insert(state_key(x.step.mode, x.graph_node, world_key, x.pose, req.closed_cell_m, s.heading_bin))
+                 .second)
           continue;
-        const double h = s.heuristic(x.pose);
+        const double h = s.heuristic(x.pose, world, x.step.mode);
         if (!std::isfinite(h)) continue;
         if (req.cull_max_nodes > 0 &&
-            ++s.per_cell[cell_key(x.pose.x, x.pose.z, req.cull_cell_m)] > req.cull_max_nodes) {
+            (getenv("CULL_ALL") || x.step.mode == s.task.start_mode || x.step.mode == s.task.goal_mode) &&
+            ++s.per_cell[cull_key(x.step.mode, x.pose, req.cull_cell_m)] > req.cull_max_nodes) {
           result.culled_nodes++;
           continue;
         }
         const double g = node.g + x.cost;
-        s.tree.push_back(
-            {{x.step.mode, x.graph_node, x.pose, g, node.depth + 1, node.time_s + x.duration_s}, id, x.step});
-        result.tree.push_back({id, x.step.mode, x.step.skill, node.pose.x, node.pose.z, x.pose.x, x.pose.z});
+        if (getenv("MODUS_DEBUG5") && x.step.mode >= 2)
+          fprintf(stderr, "child mode %d at %.2f %.2f g %.2f h %.2f f %.2f (expanding f %.2f)\n", x.step.mode, x.pose.x,
+                  x.pose.z, g, h, g + req.heuristic_weight * h,
+                  node.g + req.heuristic_weight * s.heuristic(node.pose, node.world));
+        s.tree.push_back({{x.step.mode, x.graph_node, x.pose, g, node.depth + 1, node.time_s + x.duration_s, world,
+                           x.step, node.pose},
+                          id});
+        result.tree.push_back(
+            {id, x.step.mode, x.step.skill, node.pose.x, node.pose.z, x.pose.x, x.pose.z, x.pose.heading});
         s.open.push({g + req.heuristic_weight * h, static_cast<int>(s.tree.size()) - 1});
       }
       if (best_goal >= 0) {
@@ -241,7 +318,7 @@ bool MultimodalSearch::run(double slice_ms) {
         PlanStep last = x.step;
         last.frames = x.goal_frames;
         sol.steps.push_back(last);
-        for (int n = id; s.tree[n].parent >= 0; n = s.tree[n].parent) sol.steps.push_back(s.tree[n].step);
+        for (int n = id; s.tree[n].parent >= 0; n = s.tree[n].parent) sol.steps.push_back(s.tree[n].node.step);
         std::reverse(sol.steps.begin(), sol.steps.end());
         result.solutions.push_back(std::move(sol));
       }

@@ -13,6 +13,7 @@
 #include "modus/scene.hpp"
 #include "modus/skill.hpp"
 #include "modus/task.hpp"
+#include "modus/world_state.hpp"
 
 namespace modus {
 
@@ -22,8 +23,9 @@ namespace modus {
 // outlive the search.
 class MultimodalSearch {
  public:
+  // `worlds`, when skills change the scene, lets the heuristic see the doors they leave open.
   MultimodalSearch(const std::vector<Skill*>& skills, const Task& task, const MotionGraph& graph, const Scene& scene,
-                   const PlanRequest& request);
+                   const PlanRequest& request, const WorldStates* worlds = nullptr);
   ~MultimodalSearch();
   // Searches for about `slice_ms`; true when the search has finished (result() is final).
   bool run(double slice_ms);

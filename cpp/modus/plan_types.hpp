@@ -33,7 +33,11 @@ struct PlanRequest {
   std::function<void(const PlanProgress&)> progress;
   double progress_interval_ms = 100.0;
 
-  double heuristic_weight = 2.0;     // f = g + w h; above 1 trades optimality for speed
+  double heuristic_weight = 2.0;  // f = g + w h; above 1 trades optimality for speed
+  // Each change of mode still ahead (tau's fewest steps from the node's mode to the goal's)
+  // adds this to h: an estimate of what a manipulation costs, which also lets branches that
+  // got further through the task go first.
+  double mode_change_cost_m = 0.5;
   double collision_margin_m = 0.03;  // clearance kept in the search, so the per-frame check passes
   double bounds_margin_m = 0.3;      // the root keeps this far inside the floor bounds
   double closed_cell_m = 0.1;        // duplicate states: same mode and node, same cell, same heading bin
@@ -49,9 +53,9 @@ struct PlanRequest {
 
 // One partial motion of a plan, produced by one skill.
 struct PlanStep {
-  int skill = 0;              // index into the planner's skill set
+  int skill = -1;             // index into the planner's skill set
   int mode = 0;               // the mode the step leads to
-  int edge = -1;              // locomotion: graph edge taken
+  int edge = -1;              // graph edge the step's frames come from; -1 with frames > 0 holds the pose
   int variant = 0;            // locomotion: 0 the original segment, k > 0 its deformation k - 1
   GroundPose origin;          // world ground pose of the step's first frame (a transition's entry included)
   int frames = 0;             // frames the step adds (the last locomotion step may stop early)
@@ -66,11 +70,20 @@ struct PlanTreeNode {
   int mode;
   int skill;
   double x0, z0, x1, z1;
+  double heading1;  // at the end
 };
 
 struct Solution {
   std::vector<PlanStep> steps;
   double cost = 0.0;
+};
+
+// What one skill of the set did in a search.
+struct SkillStats {
+  std::string name;
+  long calls = 0;     // expansions asked of it
+  long children = 0;  // partial motions it returned
+  double ms = 0.0;    // time spent in it
 };
 
 struct PlanResult {
@@ -88,6 +101,7 @@ struct PlanResult {
   double plan_ms = 0.0;
   double best_distance_m = 0.0;  // closest the search came to the goal
   std::vector<PlanTreeNode> tree;
+  std::vector<SkillStats> skills;  // per skill of the task, in its order
 };
 
 }  // namespace modus

@@ -10,6 +10,8 @@
 
 #include "modus/body_model.hpp"
 #include "modus/database.hpp"
+#include "modus/layered_motion.hpp"
+#include "modus/manipulation_context.hpp"
 #include "modus/motion_graph.hpp"
 #include "modus/motion_quality.hpp"
 #include "modus/motion_synthesis.hpp"
@@ -32,6 +34,15 @@ struct PlanOutcome {
   // for quality.foot_slide_mps.
   double source_foot_slide_mps = 0.0;
   double duration_s = 0.0;
+  // The scene's objects and the hands, per frame.
+  std::vector<std::vector<double>> door_angles;  // [door][frame], radians
+  std::vector<HandContact> contact;              // per frame: the door a hand holds, or -1
+  std::vector<int> frame_modes;                  // per frame: the mode it was made in
+  int contact_frames = 0;
+  double hand_target_error_m = 0.0;  // the largest grip-to-handle distance over contact frames
+  // Per door: the widest it stood open, and its angle when the root crossed the doorway (NaN
+  // when the root never went through it).
+  std::vector<double> door_max_angle, door_angle_at_passage;
 };
 
 class PlanningSession {
@@ -70,11 +81,14 @@ class PlanningSession {
   using SkillFactory = std::function<std::unique_ptr<Skill>(const PlanningSession&, const PlanRequest&)>;
   void register_skill(const std::string& name, SkillFactory factory);
   std::vector<std::string> skill_names() const;
-  static std::vector<std::string> builtin_skill_names() { return {"locomotion"}; }
+  static std::vector<std::string> builtin_skill_names() { return {"locomotion", "reach", "displace", "release"}; }
 
   const Database& database() const { return db_; }
   const MotionGraph& graph() const { return graph_; }
   const BodyModel& body() const { return body_; }
+  const ManipulationBody& manipulation_body() const { return *manipulation_; }
+  // The manipulation skills' parameters, for the next plans.
+  ManipulationParams& manipulation_params() { return manipulation_params_; }
   const Scene& scene() const { return scene_; }
   bool has_graph() const { return has_graph_; }
   bool has_scene() const { return has_scene_; }
@@ -86,6 +100,7 @@ class PlanningSession {
 
  private:
   void finish_plan();
+  void measure_manipulation();
 
   template <class MakeGraph>
   double install_graph(MakeGraph make);
@@ -100,6 +115,9 @@ class PlanningSession {
   PlanRequest request_;  // of the plan under way: skills and search refer to it
   std::vector<std::pair<std::string, SkillFactory>> factories_;
   std::vector<std::unique_ptr<Skill>> skills_;  // of the plan under way, or the last
+  std::unique_ptr<ManipulationBody> manipulation_;
+  ManipulationParams manipulation_params_;
+  std::unique_ptr<WorldStates> worlds_;  // of the plan under way, or the last
   std::unique_ptr<MultimodalSearch> search_;
   bool has_graph_ = false, has_scene_ = false;
   double build_ms_ = 0.0;

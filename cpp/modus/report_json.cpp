@@ -109,6 +109,16 @@ nlohmann::json plan_summary_json(const PlanningSession& session) {
       {"goal_error_m", round_to(o.goal_error_m, 6)},
       {"collisions", o.collisions.frames_in_collision},
   };
+  nlohmann::json skills = nlohmann::json::array();
+  for (size_t k = 0; k < o.result.skills.size(); ++k) {
+    const SkillStats& st = o.result.skills[k];
+    skills.push_back({{"skill", st.name},
+                      {"from", session.task().modes[session.task().skills[k].from_modes.front()]},
+                      {"calls", st.calls},
+                      {"children", st.children},
+                      {"ms", round_to(st.ms, 1)}});
+  }
+  j["skill_stats"] = skills;
   if (!o.result.success) {
     j["reason"] = o.result.reason;
     j["closest_approach_m"] = round_to(o.result.best_distance_m, 6);
@@ -120,7 +130,66 @@ nlohmann::json plan_summary_json(const PlanningSession& session) {
       j["first_collision_frame"] = o.collisions.first_frame;
       j["first_collision_with"] = o.collisions.first_box;
     }
+    j["self_collisions"] = o.collisions.self_collision_frames;
+    if (o.collisions.self_collision_frames) {
+      j["first_self_collision_frame"] = o.collisions.first_self_frame;
+      j["first_self_collision_pair"] = o.collisions.first_self_pair;
+    }
+    if (!session.scene().doors.empty()) {
+      // The first door's figures at the top level (the scenes have one); every door's in "doors".
+      nlohmann::json doors = nlohmann::json::array();
+      for (size_t d = 0; d < session.scene().doors.size(); ++d) {
+        const double passage = o.door_angle_at_passage[d];
+        doors.push_back({{"name", session.scene().doors[d].name},
+                         {"max_angle_deg", round_to(rad_to_deg(o.door_max_angle[d]), 3)},
+                         {"angle_at_passage_deg",
+                          std::isnan(passage) ? nlohmann::json() : nlohmann::json(round_to(rad_to_deg(passage), 3))},
+                         {"passed", !std::isnan(passage)}});
+      }
+      j["door_max_angle_deg"] = doors[0]["max_angle_deg"];
+      j["door_angle_at_passage_deg"] = doors[0]["angle_at_passage_deg"];
+      j["passed_doorway"] = doors[0]["passed"];
+      j["doors"] = doors;
+      j["hand_target_error_m"] = round_to(o.hand_target_error_m, 6);
+      j["contact_frames"] = o.contact_frames;
+    }
   }
+  return j;
+}
+
+nlohmann::json plan_json(const PlanningSession& session) {
+  const PlanOutcome& o = session.last_plan();
+  const Skeleton& s = session.database().skeleton;
+  const Motion& m = o.synthesized.motion;
+  nlohmann::json j = plan_summary_json(session);
+  nlohmann::json joints = nlohmann::json::array();
+  for (const Joint& joint : s.joints) joints.push_back({{"name", joint.name}, {"parent", joint.parent}});
+  nlohmann::json frames = nlohmann::json::array();
+  const Task& task = session.task();
+  for (int f = 0; f < m.frames(); ++f) {
+    nlohmann::json rotations = nlohmann::json::array();
+    for (int k = 0; k < m.joint_count; ++k) {
+      const Quat& q = m.pose(f)[k];
+      rotations.push_back({round_to(q.x(), 6), round_to(q.y(), 6), round_to(q.z(), 6), round_to(q.w(), 6)});
+    }
+    const Vec3& r = m.root_positions[f];
+    nlohmann::json frame = {{"root", {round_to(r.x(), 5), round_to(r.y(), 5), round_to(r.z(), 5)}},
+                            {"rotations", rotations},
+                            {"mode", task.modes[o.frame_modes[f]]},
+                            {"contact", o.contact[f].door >= 0}};
+    frames.push_back(frame);
+  }
+  nlohmann::json objects = nlohmann::json::array();
+  for (size_t d = 0; d < session.scene().doors.size(); ++d) {
+    nlohmann::json angles = nlohmann::json::array();
+    for (double a : o.door_angles[d]) angles.push_back(round_to(rad_to_deg(a), 4));
+    objects.push_back({{"name", session.scene().doors[d].name}, {"kind", "door"}, {"angle_deg", angles}});
+  }
+  j["fps"] = m.fps;
+  j["units"] = {{"length", "m"}, {"angle", "deg"}, {"rotation", "quaternion xyzw, local to the parent joint"}};
+  j["skeleton"] = {{"joints", joints}};
+  j["frames"] = frames;
+  j["objects"] = objects;
   return j;
 }
 

@@ -10,6 +10,9 @@ namespace modus {
 
 nlohmann::json graph_summary_json(const PlanningSession& session);
 nlohmann::json plan_summary_json(const PlanningSession& session);
+// The whole last plan: the summary, the skeleton, every frame (root, local rotations, mode,
+// hand contact) and the objects' tracks (door angles per frame).
+nlohmann::json plan_json(const PlanningSession& session);
 // The search tree of the last plan (paper Figure 3): every partial motion's ground
 // projections at both ends (the root for locomotion), and the chosen branch.
 nlohmann::json search_tree_json(const PlanningSession& session);

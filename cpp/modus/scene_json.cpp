@@ -38,6 +38,17 @@ class Fields {
     if (!v.is_array() || v.size() != 2) fail(at(key), "must be an array [x, z] of two numbers");
     return {as_number(v[0], at(key) + "[0]"), as_number(v[1], at(key) + "[1]")};
   }
+  // One of a few words.
+  std::string choice(const char* key, const std::string& fallback, std::initializer_list<const char*> allowed) const {
+    if (!has(key)) return fallback;
+    const json& v = get(key);
+    std::string list;
+    for (const char* a : allowed) {
+      if (v.is_string() && v.get<std::string>() == a) return a;
+      list += (list.empty() ? "'" : ", '") + std::string(a) + "'";
+    }
+    fail(at(key), "must be one of " + list);
+  }
   double as_number(const json& v, const std::string& field) const {
     if (!v.is_number()) fail(field, "must be a number");
     const double d = v.get<double>();
@@ -110,6 +121,32 @@ Scene parse_scene_json(const std::string& text, const std::string& source) {
       b.height = f.positive("height", 2.4);
       b.name = path;
       scene.boxes.push_back(b);
+    }
+  }
+  if (top.has("doors")) {
+    const json& doors = top.get("doors");
+    if (!doors.is_array()) top.fail("doors", "must be an array");
+    for (size_t i = 0; i < doors.size(); ++i) {
+      const std::string path = "doors[" + std::to_string(i) + "]";
+      const Fields f(doors[i], path, source);
+      Door d;
+      d.name = path;
+      std::tie(d.center_x, d.center_z) = f.pair("center");
+      d.yaw = wrap_angle(deg_to_rad(f.number("facing_deg", 0.0)));
+      d.width = f.positive("width", d.width);
+      d.thickness = f.positive("thickness", d.thickness);
+      d.height = f.positive("height", d.height);
+      d.handle_height = f.positive("handle_height", d.handle_height);
+      d.handle_offset = f.positive("handle_offset", d.handle_offset);
+      d.handle_depth = f.positive("handle_depth", d.handle_depth);
+      if (d.handle_offset >= d.width) f.fail(f.at("handle_offset"), "must be less than the width");
+      if (d.handle_height >= d.height) f.fail(f.at("handle_height"), "must be less than the height");
+      d.hinge = f.choice("hinge", "left", {"left", "right"}) == "left" ? HingeSide::Left : HingeSide::Right;
+      d.opens = f.choice("opens", "push", {"push", "pull"}) == "push" ? OpenDirection::Push : OpenDirection::Pull;
+      const double max_deg = f.positive("max_angle_deg", 100.0);
+      if (max_deg > 180.0) f.fail(f.at("max_angle_deg"), "must be at most 180");
+      d.max_angle = deg_to_rad(max_deg);
+      scene.doors.push_back(d);
     }
   }
   if (top.has("bounds")) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "modus/layered_motion.hpp"
 #include "modus/motion.hpp"
 #include "modus/plan_types.hpp"
 
@@ -17,7 +18,10 @@ struct SearchNode {
   GroundPose pose;  // ground pose of the root at the node
   double g;         // cost so far
   int depth;
-  double time_s;  // duration of the motion up to the node
+  double time_s;          // duration of the motion up to the node
+  int world = 0;          // the state of the movable objects (see WorldStates); 0 is the scene's own
+  PlanStep step;          // the partial motion that led here (skill -1 at the root)
+  GroundPose step_start;  // where that partial motion started
 };
 
 // One partial motion a skill offers: where it leaves the character and how to rebuild it.
@@ -28,6 +32,7 @@ struct Expansion {
   double duration_s = 0.0;   // added to the motion\'s duration (0 for superimposed layers)
   int goal_frames = -1;      // >= 0: stopping after this many frames ends inside the goal region
   double closest_m = 1e300;  // closest the partial motion comes to the goal
+  int world = -1;            // the objects' state it leaves; -1 for unchanged
   PlanStep step;             // skill, edge, variant, origin, frames (mode is set by the planner)
 };
 
@@ -41,9 +46,10 @@ class Skill {
   virtual ~Skill() = default;
   virtual std::string name() const = 0;
   virtual Composition composition() const { return Composition::Append; }
-  // Superimposing skills: lay the step's layer over frames [first, last] of the assembled
-  // motion (the segment it was planned on).
-  virtual void superimpose(const PlanStep&, Motion&, int /*first*/, int /*last*/) const {}
+  // Lays the step's layer (an arm moving, the hand on a handle, a door turning) over frames
+  // [first, last] of the assembled motion: the segment it was planned on when superimposed,
+  // its own frames when appended.
+  virtual void superimpose(const PlanStep&, LayeredMotion&, int /*first*/, int /*last*/) const {}
   // Lambda's fast test, before any expensive work: could the skill act here at all?
   virtual bool can_activate(const SearchNode&) const { return true; }
   // The partial motions from this node; none means null (collisions, unreachable, ...).

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <map>
+#include <tuple>
 
 #include "modus/locomotion_skill.hpp"
 #include "modus/multimodal_planner.hpp"
@@ -126,7 +127,7 @@ TEST_CASE("lambda: the fast test keeps expensive skills from running far from th
   CHECK(probe.calls + r.activation_refusals == r.expansions);
 }
 
-TEST_CASE("grid culling caps the nodes per floor cell") {
+TEST_CASE("grid culling caps the nodes per floor cell, mode and heading quadrant") {
   PlanningSession& s = test::default_session();
   const Scene scene = test::load_scene("corridor");
   PlanRequest req = request_for(scene, 1);
@@ -135,9 +136,10 @@ TEST_CASE("grid culling caps the nodes per floor cell") {
   LocomotionSkill locomotion(s.graph(), scene, req);
   const PlanResult r = plan_multimodal({&locomotion}, locomotion_task(), s.graph(), scene, req);
   CHECK(r.culled_nodes > 0);
-  std::map<std::pair<long, long>, int> per_cell;
+  std::map<std::tuple<long, long, int>, int> per_cell;
   for (const PlanTreeNode& n : r.tree)
-    per_cell[{static_cast<long>(std::floor(n.x1 / 0.5)), static_cast<long>(std::floor(n.z1 / 0.5))}]++;
+    per_cell[{static_cast<long>(std::floor(n.x1 / 0.5)), static_cast<long>(std::floor(n.z1 / 0.5)),
+              static_cast<int>(std::floor((n.heading1 + kPi) / (kPi / 2.0))) & 3}]++;
   for (const auto& [cell, count] : per_cell) CHECK(count <= 3);
 }
 
@@ -227,7 +229,8 @@ class WaveSkill : public Skill {
     x.step.origin = n.pose;
     out.push_back(x);
   }
-  void superimpose(const PlanStep&, Motion& m, int first, int last) const override {
+  void superimpose(const PlanStep&, LayeredMotion& lm, int first, int last) const override {
+    Motion& m = lm.motion;
     for (int f = first; f <= last; ++f)
       m.pose(f)[joint_] = Quat(Eigen::AngleAxisd(1.0, Vec3::UnitY())) * m.pose(f)[joint_];
     layered_first = first, layered_last = last;

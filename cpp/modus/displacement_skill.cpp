@@ -1,0 +1,196 @@
+#include "modus/displacement_skill.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+
+#include "modus/locomotion_skill.hpp"
+
+namespace modus {
+namespace {
+
+// Puts the posture's arm on the IK solution.
+void set_arm(const ArmChain& arm, const ArmIkResult& ik, Quat* pose) {
+  pose[arm.shoulder] = ik.shoulder_local;
+  pose[arm.elbow] = ik.elbow_local;
+  pose[arm.wrist] = ik.wrist_local;
+}
+
+// How far the wrist target is from the shoulder.
+double shoulder_distance(const Skeleton& s, const Vec3& root, const Quat* pose, const ArmChain& arm,
+                         const Vec3& wrist) {
+  std::vector<Vec3> p(s.size());
+  forward_kinematics(s, root, pose, p.data());
+  return (wrist - p[arm.shoulder]).norm();
+}
+
+}  // namespace
+
+bool DisplacementSkill::can_activate(const SearchNode& node) const {
+  const WorldState& w = ctx_->worlds[node.world];
+  return w.grasp.door >= 0 && w.door_angles[w.grasp.door] < ctx_->scene.doors[w.grasp.door].max_angle - 1e-6;
+}
+
+int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool may_stop_early, DisplacementRecord& rec,
+                              std::vector<Quat>& last_pose) {
+  ManipulationContext& c = *ctx_;
+  const ManipulationBody& body = c.body;
+  const Skeleton& s = body.skeleton();
+  const WorldState& world = c.worlds[node.world];
+  const Grasp& grasp = world.grasp;
+  const Door& door = c.scene.doors[grasp.door];
+  const ArmChain& arm = body.arm(grasp.side);
+  const double max_turn = deg_to_rad(c.params.door_speed_deg_s) / c.fps();
+  double angle = world.door_angles[grasp.door], swivel = grasp.swivel, torso = grasp.torso_angle;
+  Vec3 axis = grasp.torso_axis;
+  int still = 0;  // frames without the door moving
+  const char* last_fail = "";
+  double stretched_angle = 0.0;
+  const int n = base.frames() - 1;
+  std::vector<Quat> pose(s.size());
+  for (int f = 1; f <= n; ++f) {
+    const Vec3& root = base.root_positions[f];
+    bool held = false;
+    // The most the door may turn this frame first, then less, then not at all; a turn that
+    // would stretch the arm near its end is kept only when nothing else holds (the handle would
+    // run away from the hand).
+    const double reach = arm.upper + arm.lower;
+    bool stretched = false;
+    for (const double turn : {max_turn, 0.5 * max_turn, 0.25 * max_turn, 0.0, -1.0}) {
+      if (turn < 0.0 && !stretched) break;
+      const double a = turn < 0.0 ? stretched_angle : std::min(angle + turn, door.max_angle);
+      const std::vector<Box> obstacles = c.obstacles_with(node.world, grasp.door, a);
+      const Box& leaf = obstacles[c.scene.boxes.size() + grasp.door];
+      pose.assign(base.pose(f), base.pose(f) + s.size());
+      Vec3 next_axis = axis;
+      const double next_torso = c.torso_turn(root, pose.data(), leaf, torso, next_axis);
+      body.turn_spine(root, pose.data(), next_axis, next_torso);
+      const GripTarget g = c.grip(grasp.door, a, rec.hand_in_leaf, grasp.side);
+      const ArmIkResult ik = solve_arm_ik_search(
+          s, arm, root, pose.data(), g.wrist, g.hand,
+          [&](const Quat* p) { return body.collides(root, p, obstacles, c.params.arm_margin_m, grasp.side, false); },
+          deg_to_rad(5.0), swivel, deg_to_rad(60.0));
+      if (ik.status != IkStatus::Ok) {
+        last_fail = ik_status_name(ik.status);
+        continue;
+      }
+      set_arm(arm, ik, pose.data());
+      if (body.collides(root, pose.data(), obstacles, c.params.body_margin_m, grasp.side, true)) {
+        last_fail = "body";
+        continue;
+      }
+      if (turn >= 0.0 && !stretched && turn > 0.0 &&
+          shoulder_distance(s, root, pose.data(), arm, g.wrist) > 0.93 * reach) {
+        stretched = true;
+        stretched_angle = a;
+        continue;
+      }
+      still = a > angle + 1e-9 ? 0 : still + 1;
+      angle = a, swivel = ik.swivel, torso = next_torso, axis = next_axis;
+      held = true;
+      break;
+    }
+    if (getenv("MODUS_DEBUG3")) {
+      const GripTarget g = c.grip(grasp.door, angle, rec.hand_in_leaf, grasp.side);
+      fprintf(stderr, "  f %d root %.2f %.2f h %.1f angle %.1f held %d handle %.2f %.2f dist %.2f %s\n", f, root.x(),
+              root.z(), rad_to_deg(heading_of(base.pose(f)[0])), rad_to_deg(angle), held, g.handle.x(), g.handle.z(),
+              shoulder_distance(s, root, base.pose(f), arm, g.wrist), last_fail);
+    }
+    if (!held) {
+      if (getenv("MODUS_DEBUG")) fprintf(stderr, "fail %s\n", last_fail);
+      return f - 1;
+    }  // contact would break, or the body would touch: the door stops here
+    rec.angles.push_back(angle);
+    rec.swivels.push_back(swivel);
+    rec.torso.push_back(torso);
+    rec.torso_axes.push_back(axis);
+    last_pose = pose;
+    // Standing still: no point once the door is fully open or has stopped moving.
+    if (may_stop_early && (angle >= door.max_angle - 1e-9 || still >= 10)) return f;
+  }
+  return n;
+}
+
+void DisplacementSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
+  ManipulationContext& c = *ctx_;
+  const WorldState& world = c.worlds[node.world];
+  const int door = world.grasp.door;
+  const double start_angle = world.door_angles[door];
+  const double min_opening = deg_to_rad(c.params.min_opening_deg);
+  // Bases: standing still, then every out-edge of the node in its original form.
+  std::vector<Expansion> options;
+  std::vector<Motion> bases;
+  {
+    Expansion hold;
+    hold.graph_node = node.graph_node;
+    hold.pose = node.pose;
+    hold.step.origin = node.pose;
+    hold.step.frames = c.params.open_hold_frames;
+    options.push_back(hold);
+    bases.push_back(c.body.hold_base(node.graph_node, node.pose, hold.step.frames));
+  }
+  for (int e : graph_.out_edges[node.graph_node]) {
+    const EdgeMove move = edge_move(graph_, node.pose, e, 0);
+    Expansion x;
+    x.graph_node = graph_.edges[e].to;
+    x.pose = move.end;
+    x.cost = move.length_m;
+    x.duration_s = move.duration_s;
+    x.step = move.step;
+    if (!c.scene.inside_bounds(x.pose.x, x.pose.z, c.request.bounds_margin_m)) continue;
+    options.push_back(x);
+    bases.push_back(c.body.step_base(move.step, node.pose));
+  }
+  for (size_t i = 0; i < options.size(); ++i) {
+    Expansion x = options[i];
+    const bool hold = x.step.edge < 0;
+    DisplacementRecord rec{world.grasp.side, door, world.grasp.hand_in_leaf, {}, {}, {}, {}};
+    std::vector<Quat> last;
+    const int frames = follow(node, bases[i], hold, rec, last);
+    if (getenv("MODUS_DEBUG"))
+      fprintf(stderr, "disp hold %d frames %d/%d angle %.1f at %.2f %.2f\n", hold, frames, x.step.frames,
+              rec.angles.empty() ? -1.0 : rad_to_deg(rec.angles.back()), node.pose.x, node.pose.z);
+    if (frames < (hold ? 5 : x.step.frames)) continue;
+    const double end_angle = rec.angles.back();
+    if (end_angle < start_angle + min_opening) continue;
+    records_.push_back(std::move(rec));
+    const DisplacementRecord& r = records_.back();
+    WorldState next = world;
+    next.door_angles[door] = end_angle;
+    next.grasp.swivel = r.swivels.back();
+    next.grasp.torso_angle = r.torso.back();
+    next.grasp.torso_axis = r.torso_axes.back();
+    next.grasp.layer_end = last;
+    if (hold) {
+      x.step.frames = frames;
+      x.duration_s = frames / c.fps();
+      x.cost = 0.5 * x.duration_s;  // standing costs time
+    }
+    x.world = c.worlds.add(std::move(next));
+    x.step.payload = static_cast<int>(records_.size()) - 1;
+    out.push_back(x);
+  }
+}
+
+void DisplacementSkill::superimpose(const PlanStep& step, LayeredMotion& lm, int first, int last) const {
+  const ManipulationContext& c = *ctx_;
+  const DisplacementRecord& rec = records_[step.payload];
+  const ManipulationBody& body = c.body;
+  const Skeleton& s = body.skeleton();
+  const ArmChain& arm = body.arm(rec.side);
+  Motion& m = lm.motion;
+  for (int f = first; f <= last; ++f) {
+    const size_t k = static_cast<size_t>(f - first);
+    const Vec3& root = m.root_positions[f];
+    body.turn_spine(root, m.pose(f), rec.torso_axes[k], rec.torso[k]);
+    const GripTarget g = c.grip(rec.door, rec.angles[k], rec.hand_in_leaf, rec.side);
+    const ArmIkResult ik = solve_arm_ik_search(s, arm, root, m.pose(f), g.wrist, g.hand, {}, deg_to_rad(2.0),
+                                               rec.swivels[k], deg_to_rad(20.0));
+    if (ik.status != IkStatus::Unreachable) set_arm(arm, ik, m.pose(f));
+    lm.contact[f] = {rec.door, arm.wrist, body.grip_in_hand(rec.side), g.handle};
+    lm.door_angles[rec.door][f] = rec.angles[k];
+  }
+  lm.hold_door(rec.door, last + 1, rec.angles.back());
+}
+
+}  // namespace modus

@@ -1,0 +1,40 @@
+#include "modus/manipulation_context.hpp"
+
+#include <algorithm>
+
+namespace modus {
+
+std::vector<Box> ManipulationContext::obstacles_with(int world, int door, double angle) {
+  std::vector<Box> b = worlds.obstacles(world);
+  b[scene.boxes.size() + door] = scene.doors[door].leaf_box(angle);
+  return b;
+}
+
+GripTarget ManipulationContext::grip(int door, double angle, const Quat& hand_in_leaf, Side side) const {
+  const Door& d = scene.doors[door];
+  GripTarget g;
+  g.hand = (d.leaf_turn(angle) * hand_in_leaf).normalized();
+  g.handle = d.handle_point(angle);
+  g.wrist = g.handle - g.hand * body.grip_in_hand(side);
+  return g;
+}
+
+double ManipulationContext::torso_turn(const Vec3& root, const Quat* pose, const Box& leaf, double previous,
+                                       Vec3& axis) const {
+  const Skeleton& s = body.skeleton();
+  std::vector<Vec3> wp(s.size());
+  forward_kinematics(s, root, pose, wp.data());
+  const Vec3 chest = wp[body.spine().empty() ? 0 : body.spine().back()];
+  const Vec3 near = leaf.closest_point(chest);
+  Vec3 toward(near.x() - chest.x(), 0.0, near.z() - chest.z());
+  const double distance = toward.norm();
+  const double step = deg_to_rad(params.torso_step_deg);
+  if (distance > 1e-6) {
+    toward /= distance;
+    axis = toward.cross(Vec3::UnitY());  // turning about it moves the chest against `toward`
+  }
+  if (distance < params.torso_near_m) return std::min(previous + step, deg_to_rad(params.torso_max_deg));
+  return std::max(previous - step, 0.0);
+}
+
+}  // namespace modus

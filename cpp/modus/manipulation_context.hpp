@@ -1,0 +1,66 @@
+// What the manipulation skills (reach, displacement, release) share for one plan: the body,
+// the scene and its changing state, their parameters, a seeded random stream for their RRTs,
+// and how a hand grips a door's handle.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "modus/manipulation_body.hpp"
+#include "modus/plan_types.hpp"
+#include "modus/random.hpp"
+#include "modus/scene.hpp"
+#include "modus/world_state.hpp"
+
+namespace modus {
+
+struct ManipulationParams {
+  double reach_distance_m = 0.9;    // lambda: the handle within this of the root, on the floor plan
+  double arm_speed_rad_s = 5.0;     // no arm joint turns faster (the RRT's speed limit)
+  double door_speed_deg_s = 110.0;  // the fastest the hand swings a door
+  double arm_margin_m = 0.015;      // clearance of the arm from obstacles
+  double body_margin_m = 0.01;      // of the whole body, tested at every frame
+  int open_hold_frames = 60;        // standing still while opening, at most
+  int release_hold_frames = 30;     // standing still while letting go
+  double min_opening_deg = 3.0;     // a displacement must open the door at least this much
+  double torso_max_deg = 12.0;      // torso avoidance (paper 3.3): the largest spine turn
+  double torso_step_deg = 0.4;      // its change per frame
+  double torso_near_m = 0.3;        // it turns away when the leaf comes this near the chest
+  double swivel_step_deg = 10.0;
+};
+
+// How a hand holds a handle: the hand's world orientation and the wrist's target position.
+struct GripTarget {
+  Quat hand;
+  Vec3 wrist;
+  Vec3 handle;
+};
+
+class ManipulationContext {
+ public:
+  ManipulationContext(const ManipulationBody& body, const Scene& scene, WorldStates& worlds, const PlanRequest& request,
+                      ManipulationParams params = {})
+      : body(body), scene(scene), worlds(worlds), request(request), params(params), rng(request.seed ^ 0x5eedULL) {}
+
+  const ManipulationBody& body;
+  const Scene& scene;
+  WorldStates& worlds;
+  const PlanRequest& request;
+  const ManipulationParams params;
+  Random rng;
+
+  double fps() const { return fps_; }
+  void set_fps(double fps) { fps_ = fps; }
+  // The obstacles of a world state with one door's leaf put at another angle.
+  std::vector<Box> obstacles_with(int world, int door, double angle);
+  // The grip on a door's handle at an angle, for a hand orientation given relative to the leaf.
+  GripTarget grip(int door, double angle, const Quat& hand_in_leaf, Side side) const;
+  // Where the torso avoidance turns the spine: about the axis that moves the chest away from
+  // the leaf, when the leaf is near. Returns the new angle; `axis` is set.
+  double torso_turn(const Vec3& root, const Quat* pose, const Box& leaf, double previous, Vec3& axis) const;
+
+ private:
+  double fps_ = 60.0;
+};
+
+}  // namespace modus

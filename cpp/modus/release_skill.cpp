@@ -1,0 +1,103 @@
+#include "modus/release_skill.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "modus/locomotion_skill.hpp"
+
+namespace modus {
+
+void ReleaseSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
+  ManipulationContext& c = *ctx_;
+  const WorldState& world = c.worlds[node.world];
+  const Grasp& grasp = world.grasp;
+  const ManipulationBody& body = c.body;
+  const std::vector<Box>& obstacles = c.worlds.obstacles(node.world);
+  const double margin = c.params.body_margin_m;
+  std::vector<Expansion> options;
+  {
+    Expansion hold;
+    hold.graph_node = node.graph_node;
+    hold.pose = node.pose;
+    hold.step.origin = node.pose;
+    hold.step.frames = c.params.release_hold_frames;
+    hold.duration_s = hold.step.frames / c.fps();
+    hold.cost = 0.5 * hold.duration_s;
+    options.push_back(hold);
+  }
+  for (int e : graph_.out_edges[node.graph_node]) {
+    const EdgeMove move = edge_move(graph_, node.pose, e, 0);
+    if (!c.scene.inside_bounds(move.end.x, move.end.z, c.request.bounds_margin_m)) continue;
+    // The body under the arm must be clear of the world (the door where it was left).
+    if (track_collides(*move.track, move.step.origin, obstacles, c.request.collision_margin_m, move.entry_shift,
+                       move.blend_frames))
+      continue;
+    Expansion x;
+    x.graph_node = graph_.edges[e].to;
+    x.pose = move.end;
+    x.cost = move.length_m;
+    x.duration_s = move.duration_s;
+    x.step = move.step;
+    options.push_back(x);
+  }
+  for (Expansion& x : options) {
+    const Motion base =
+        x.step.edge < 0 ? body.hold_base(node.graph_node, node.pose, x.step.frames) : body.step_base(x.step, node.pose);
+    const int n = base.frames() - 1;
+    TimedRrtProblem p;
+    p.start = body.arm_offsets(grasp.side, base.pose(0), grasp.layer_end.data());
+    p.goal = Eigen::VectorXd::Zero(9);
+    p.start_frame = 0;
+    p.goal_frame = n;
+    p.lower = p.start.cwiseMin(p.goal).array() - 0.8;
+    p.upper = p.start.cwiseMax(p.goal).array() + 0.8;
+    p.max_step = c.params.arm_speed_rad_s / c.fps();
+    const Side side = grasp.side;
+    const double torso = grasp.torso_angle;
+    const Vec3 axis = grasp.torso_axis;
+    p.valid = [&, n](const Eigen::VectorXd& offsets, int f) {
+      thread_local std::vector<Quat> pose;
+      pose.assign(base.pose(f), base.pose(f) + base.joint_count);
+      body.turn_spine(base.root_positions[f], pose.data(), axis, torso * release_torso_share(f, n));
+      const std::vector<Quat> turned = pose;
+      body.apply_arm_offsets(side, offsets, turned.data(), pose.data());
+      return !body.collides(base.root_positions[f], pose.data(), obstacles, margin, side, false);
+    };
+    const TimedRrtResult r = plan_timed_rrt(p, c.rng);
+    if (getenv("MODUS_DEBUG"))
+      fprintf(stderr, "release hold %d ok %d direct %d angle %.1f at %.2f %.2f side %d h %.0f\n", x.step.edge < 0,
+              r.success, r.direct, rad_to_deg(world.door_angles[grasp.door]), node.pose.x, node.pose.z, (int)grasp.side,
+              rad_to_deg(x.pose.heading));
+    if (!r.success) continue;
+    records_.push_back({side, grasp.door, r.path, torso, axis});
+    WorldState next = world;
+    next.grasp = Grasp{};
+    x.world = c.worlds.add(std::move(next));
+    x.step.payload = static_cast<int>(records_.size()) - 1;
+    out.push_back(x);
+  }
+}
+
+void ReleaseSkill::superimpose(const PlanStep& step, LayeredMotion& lm, int first, int last) const {
+  const ReleaseRecord& rec = records_[step.payload];
+  const ManipulationBody& body = ctx_->body;
+  Motion& m = lm.motion;
+  const int n = last - first + 1;
+  // The hold as synthesised (the frame before, with its layers) may differ a little from the
+  // plan: the difference eases out with the arm's motion.
+  Eigen::VectorXd fix = Eigen::VectorXd::Zero(9);
+  if (first > 0) {
+    std::vector<Quat> own(lm.base.pose(first - 1), lm.base.pose(first - 1) + m.joint_count);
+    body.turn_spine(m.root_positions[first - 1], own.data(), rec.torso_axis, rec.torso);
+    fix = body.arm_offsets(rec.side, own.data(), m.pose(first - 1)) - rec.path[0];
+  }
+  for (int k = 1; k <= n; ++k) {
+    const int f = first + k - 1;
+    const double share = release_torso_share(k, n);
+    body.turn_spine(m.root_positions[f], m.pose(f), rec.torso_axis, rec.torso * share);
+    const std::vector<Quat> turned(m.pose(f), m.pose(f) + m.joint_count);
+    body.apply_arm_offsets(rec.side, rec.path[k] + share * fix, turned.data(), m.pose(f));
+  }
+}
+
+}  // namespace modus
