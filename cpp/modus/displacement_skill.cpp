@@ -1,8 +1,6 @@
 #include "modus/displacement_skill.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 
 #include "modus/locomotion_skill.hpp"
 
@@ -44,7 +42,6 @@ int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool m
   double angle = world.door_angles[grasp.door], swivel = grasp.swivel, torso = grasp.torso_angle;
   Vec3 axis = grasp.torso_axis;
   int still = 0;  // frames without the door moving
-  const char* last_fail = "";
   double stretched_angle = 0.0;
   const int n = base.frames() - 1;
   std::vector<Quat> pose(s.size());
@@ -70,17 +67,10 @@ int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool m
           s, arm, root, pose.data(), g.wrist, g.hand,
           [&](const Quat* p) { return body.collides(root, p, obstacles, c.params.arm_margin_m, grasp.side, false); },
           deg_to_rad(5.0), swivel, deg_to_rad(60.0));
-      if (ik.status != IkStatus::Ok) {
-        last_fail = ik_status_name(ik.status);
-        continue;
-      }
+      if (ik.status != IkStatus::Ok) continue;
       set_arm(arm, ik, pose.data());
-      if (body.collides(root, pose.data(), obstacles, c.params.body_margin_m, grasp.side, true)) {
-        last_fail = "body";
-        continue;
-      }
-      if (turn >= 0.0 && !stretched && turn > 0.0 &&
-          shoulder_distance(s, root, pose.data(), arm, g.wrist) > 0.93 * reach) {
+      if (body.collides(root, pose.data(), obstacles, c.params.body_margin_m, grasp.side, true)) continue;
+      if (turn > 0.0 && !stretched && shoulder_distance(s, root, pose.data(), arm, g.wrist) > 0.93 * reach) {
         stretched = true;
         stretched_angle = a;
         continue;
@@ -90,16 +80,7 @@ int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool m
       held = true;
       break;
     }
-    if (getenv("MODUS_DEBUG3")) {
-      const GripTarget g = c.grip(grasp.door, angle, rec.hand_in_leaf, grasp.side);
-      fprintf(stderr, "  f %d root %.2f %.2f h %.1f angle %.1f held %d handle %.2f %.2f dist %.2f %s\n", f, root.x(),
-              root.z(), rad_to_deg(heading_of(base.pose(f)[0])), rad_to_deg(angle), held, g.handle.x(), g.handle.z(),
-              shoulder_distance(s, root, base.pose(f), arm, g.wrist), last_fail);
-    }
-    if (!held) {
-      if (getenv("MODUS_DEBUG")) fprintf(stderr, "fail %s\n", last_fail);
-      return f - 1;
-    }  // contact would break, or the body would touch: the door stops here
+    if (!held) return f - 1;  // contact would break, or the body would touch: the door stops here
     rec.angles.push_back(angle);
     rec.swivels.push_back(swivel);
     rec.torso.push_back(torso);
@@ -147,9 +128,6 @@ void DisplacementSkill::expand(const SearchNode& node, std::vector<Expansion>& o
     DisplacementRecord rec{world.grasp.side, door, world.grasp.hand_in_leaf, {}, {}, {}, {}};
     std::vector<Quat> last;
     const int frames = follow(node, bases[i], hold, rec, last);
-    if (getenv("MODUS_DEBUG"))
-      fprintf(stderr, "disp hold %d frames %d/%d angle %.1f at %.2f %.2f\n", hold, frames, x.step.frames,
-              rec.angles.empty() ? -1.0 : rad_to_deg(rec.angles.back()), node.pose.x, node.pose.z);
     if (frames < (hold ? 5 : x.step.frames)) continue;
     const double end_angle = rec.angles.back();
     if (end_angle < start_angle + min_opening) continue;

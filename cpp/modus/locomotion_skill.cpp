@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "modus/blend.hpp"
 #include "modus/random.hpp"
@@ -82,10 +80,6 @@ void LocomotionSkill::expand(const SearchNode& node, std::vector<Expansion>& out
       const int blend = move.blend_frames;
       const Vec3& entry_shift = move.entry_shift;
       if (track_collides(track, move.step.origin, obstacles, request_.collision_margin_m, entry_shift, blend)) {
-        if (getenv("MODUS_DEBUG6") && node.mode == 3)
-          for (const Box& b : obstacles)
-            if (track_collides(track, move.step.origin, {b}, request_.collision_margin_m, entry_shift, blend))
-              fprintf(stderr, "loc hit %s\n", b.name.c_str());
         continue;
       }
       bool inside = true;

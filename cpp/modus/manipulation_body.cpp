@@ -1,8 +1,6 @@
 #include "modus/manipulation_body.hpp"
 
 #include <cctype>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "modus/motion_synthesis.hpp"
@@ -81,11 +79,7 @@ bool ManipulationBody::collides(const Vec3& root, const Quat* pose, const std::v
   capsule_points(s, body_, wp.data(), wr.data(), points);
   auto hits = [&](int c) {
     for (const Box& b : obstacles)
-      if (capsule_touches(points[2 * c], points[2 * c + 1], body_.capsules[c].radius + margin, b)) {
-        if (getenv("MODUS_DEBUG2"))
-          fprintf(stderr, "hit %s %s\n", s.joints[body_.capsules[c].joint_a].name.c_str(), b.name.c_str());
-        return true;
-      }
+      if (capsule_touches(points[2 * c], points[2 * c + 1], body_.capsules[c].radius + margin, b)) return true;
     return false;
   };
   if (whole_body) {
@@ -95,11 +89,7 @@ bool ManipulationBody::collides(const Vec3& root, const Quat* pose, const std::v
     for (int c : arm_capsules_[static_cast<int>(side)])
       if (hits(c)) return true;
   }
-  const int sc = self_collision(body_, self_pairs_[static_cast<int>(side)], points);
-  if (sc >= 0 && getenv("MODUS_DEBUG2"))
-    fprintf(stderr, "self %s %s\n", s.joints[body_.capsules[self_pairs_[(int)side][sc].a].joint_a].name.c_str(),
-            s.joints[body_.capsules[self_pairs_[(int)side][sc].b].joint_a].name.c_str());
-  return sc >= 0;
+  return self_collision(body_, self_pairs_[static_cast<int>(side)], points) >= 0;
 }
 
 Vec3 ManipulationBody::grip_point(const Vec3& root, const Quat* pose, Side side) const {
@@ -132,8 +122,8 @@ void ManipulationBody::turn_spine(const Vec3& root, Quat* pose, const Vec3& axis
   std::vector<Vec3> wp(s.size());
   std::vector<Quat> wr(s.size());
   forward_kinematics(s, root, pose, wp.data(), wr.data());
-  // A turn about a world axis at each joint, in the parent's frame of the unturned posture:
-  // the turns of the joints below then compose (see the notes in the tests).
+  // A turn about a world axis at each joint, conjugated by the parent's world rotation of the
+  // unturned posture: the turns of the joints below then compose, joint k turning by k steps.
   const Quat step(Eigen::AngleAxisd(angle / static_cast<double>(spine_.size()), axis.normalized()));
   for (int j : spine_) {
     const Quat& parent = wr[s.joints[j].parent];

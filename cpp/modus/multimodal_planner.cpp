@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <queue>
 #include <stdexcept>
@@ -266,13 +264,6 @@ bool MultimodalSearch::run(double slice_ms) {
       stats.calls++;
       stats.children += static_cast<long>(s.children.size());
       stats.ms += s.elapsed_ms() - t0;
-      if (getenv("MODUS_DEBUG4") && node.mode >= 3)
-        fprintf(stderr, "expand mode %d door %.0f skill %s at %.2f %.2f h %.0f children %zu g %.2f h %.2f\n", node.mode,
-                s.worlds && !s.worlds->operator[](node.world).door_angles.empty()
-                    ? rad_to_deg(s.worlds->operator[](node.world).door_angles[0])
-                    : -1.0,
-                skill->name().c_str(), node.pose.x, node.pose.z, rad_to_deg(node.pose.heading), s.children.size(),
-                node.g, s.heuristic(node.pose, node.world));
       int best_goal = -1;  // this expansion's cheapest child that ends in the goal
       for (size_t c = 0; c < s.children.size(); ++c) {
         Expansion& x = s.children[c];
@@ -299,10 +290,6 @@ bool MultimodalSearch::run(double slice_ms) {
           continue;
         }
         const double g = node.g + x.cost;
-        if (getenv("MODUS_DEBUG5") && x.step.mode >= 2)
-          fprintf(stderr, "child mode %d at %.2f %.2f g %.2f h %.2f f %.2f (expanding f %.2f)\n", x.step.mode, x.pose.x,
-                  x.pose.z, g, h, g + req.heuristic_weight * h,
-                  node.g + req.heuristic_weight * s.heuristic(node.pose, node.world));
         s.tree.push_back({{x.step.mode, x.graph_node, x.pose, g, node.depth + 1, node.time_s + x.duration_s, world,
                            x.step, node.pose},
                           id});

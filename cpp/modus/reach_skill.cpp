@@ -1,8 +1,6 @@
 #include "modus/reach_skill.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 
 namespace modus {
 
@@ -98,15 +96,9 @@ void ReachSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
     for (Side side : {Side::Left, Side::Right}) {
       ReachProblem problem;
       if (!make_reach_problem(c, base, obstacles, d, angle, side, problem)) {
-        if (getenv("MODUS_DEBUG"))
-          fprintf(stderr, "reach ik %s at %.2f %.2f h %.0f side %d\n", ik_status_name(problem.ik.status), node.pose.x,
-                  node.pose.z, rad_to_deg(node.pose.heading), (int)side);
         continue;
       }
       const TimedRrtResult r = plan_timed_rrt(problem.rrt, c.rng);
-      if (getenv("MODUS_DEBUG"))
-        fprintf(stderr, "reach rrt %d direct %d it %d at %.2f %.2f\n", r.success, r.direct, r.iterations, node.pose.x,
-                node.pose.z);
       if (!r.success) continue;
       records_.push_back({side, d, angle, problem.ik.swivel, problem.hand_in_leaf, r.path, r.direct});
       WorldState next = c.worlds[node.world];

@@ -1,8 +1,5 @@
 #include "modus/release_skill.hpp"
 
-#include <cstdio>
-#include <cstdlib>
-
 #include "modus/locomotion_skill.hpp"
 
 namespace modus {
@@ -64,10 +61,6 @@ void ReleaseSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
       return !body.collides(base.root_positions[f], pose.data(), obstacles, margin, side, false);
     };
     const TimedRrtResult r = plan_timed_rrt(p, c.rng);
-    if (getenv("MODUS_DEBUG"))
-      fprintf(stderr, "release hold %d ok %d direct %d angle %.1f at %.2f %.2f side %d h %.0f\n", x.step.edge < 0,
-              r.success, r.direct, rad_to_deg(world.door_angles[grasp.door]), node.pose.x, node.pose.z, (int)grasp.side,
-              rad_to_deg(x.pose.heading));
     if (!r.success) continue;
     records_.push_back({side, grasp.door, r.path, torso, axis});
     WorldState next = world;
