@@ -79,19 +79,31 @@ ArmChain find_arm(const Skeleton& s, Side side, const std::vector<const Motion*>
   return arm;
 }
 
+// Where the shoulder joint is and how its parent is turned.
+void shoulder_frame(const Skeleton& s, const ArmChain& arm, const Vec3& root_position, const Quat* pose, Vec3& S,
+                    Quat& parent) {
+  Quat own;
+  joint_world(s, root_position, pose, arm.shoulder, S, own);
+  parent = own * pose[arm.shoulder].inverse();
+}
+
 ArmIkResult solve_arm_ik(const Skeleton& s, const ArmChain& arm, const Vec3& root_position, const Quat* pose,
                          const Vec3& target, const Quat& hand_orientation, double swivel) {
+  Vec3 S;
+  Quat parent;
+  shoulder_frame(s, arm, root_position, pose, S, parent);
+  return solve_arm_ik_at(arm, S, parent, target, hand_orientation, swivel);
+}
+
+ArmIkResult solve_arm_ik_at(const ArmChain& arm, const Vec3& S, const Quat& parent, const Vec3& target,
+                            const Quat& hand_orientation, double swivel) {
   ArmIkResult r;
   r.swivel = swivel;
-  std::vector<Vec3> p(s.size());
-  std::vector<Quat> w(s.size());
-  forward_kinematics(s, root_position, pose, p.data(), w.data());
-  const Vec3 S = p[arm.shoulder];
-  const Quat parent = s.joints[arm.shoulder].parent >= 0 ? w[s.joints[arm.shoulder].parent] : Quat::Identity();
   const double L1 = arm.upper, L2 = arm.lower;
   const Vec3 to = target - S;
   const double d = to.norm();
   const double eps = 1e-6;
+  r.extension = d / (L1 + L2);
   if (d > L1 + L2 - eps || d < std::abs(L1 - L2) + eps) return r;  // unreachable
 
   // Elbow flexion from the law of cosines: 0 is a straight arm.
@@ -128,12 +140,15 @@ ArmIkResult solve_arm_ik_search(const Skeleton& s, const ArmChain& arm, const Ve
                                 const std::function<bool(const Quat*)>& collides, double step, double center,
                                 double range) {
   std::vector<Quat> trial(pose, pose + s.size());
+  Vec3 S;
+  Quat parent;
+  shoulder_frame(s, arm, root_position, pose, S, parent);
   ArmIkResult first;
   bool saw_limit = false, saw_collision = false;
   const int n = std::max(1, static_cast<int>(std::ceil(range / step)));
   for (int i = 0; i <= 2 * n; ++i) {
     const double swivel = center + (i % 2 ? 1.0 : -1.0) * ((i + 1) / 2) * step;  // c, c+s, c-s, c+2s, ...
-    ArmIkResult r = solve_arm_ik(s, arm, root_position, pose, target, hand_orientation, swivel);
+    ArmIkResult r = solve_arm_ik_at(arm, S, parent, target, hand_orientation, swivel);
     if (i == 0) first = r;
     if (r.status == IkStatus::Unreachable) return r;
     if (r.status == IkStatus::JointLimit) {

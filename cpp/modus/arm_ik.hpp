@@ -31,7 +31,8 @@ const char* ik_status_name(IkStatus s);
 
 struct ArmIkResult {
   IkStatus status = IkStatus::Unreachable;
-  double swivel = 0.0;  // radians; 0 puts the elbow lowest
+  double swivel = 0.0;     // radians; 0 puts the elbow lowest
+  double extension = 0.0;  // shoulder-to-wrist distance over the arm's length (1: straight)
   Quat shoulder_local, elbow_local, wrist_local;
 };
 
@@ -39,6 +40,10 @@ struct ArmIkResult {
 // place the shoulder); the result's rotations replace the arm's three joints.
 ArmIkResult solve_arm_ik(const Skeleton& skeleton, const ArmChain& arm, const Vec3& root_position, const Quat* pose,
                          const Vec3& hand_position, const Quat& hand_orientation, double swivel);
+
+// The same with the shoulder's world position and its parent's world rotation given.
+ArmIkResult solve_arm_ik_at(const ArmChain& arm, const Vec3& shoulder_position, const Quat& shoulder_parent,
+                            const Vec3& hand_position, const Quat& hand_orientation, double swivel);
 
 // Tries swivel angles from `center` outward in `step` increments (both ways, up to `range`) and keeps
 // the first within the joint limits for which `collides` (given the whole pose with the arm

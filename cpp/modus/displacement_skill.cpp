@@ -14,14 +14,6 @@ void set_arm(const ArmChain& arm, const ArmIkResult& ik, Quat* pose) {
   pose[arm.wrist] = ik.wrist_local;
 }
 
-// How far the wrist target is from the shoulder.
-double shoulder_distance(const Skeleton& s, const Vec3& root, const Quat* pose, const ArmChain& arm,
-                         const Vec3& wrist) {
-  std::vector<Vec3> p(s.size());
-  forward_kinematics(s, root, pose, p.data());
-  return (wrist - p[arm.shoulder]).norm();
-}
-
 }  // namespace
 
 bool DisplacementSkill::can_activate(const SearchNode& node) const {
@@ -44,6 +36,23 @@ int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool m
   int still = 0;  // frames without the door moving
   double stretched_angle = 0.0;
   const int n = base.frames() - 1;
+  // A quick look ahead: at frames a quarter, half and all the way through, is any angle the
+  // door could have reached by then within the arm's reach (the torso's turn aside)? If not,
+  // the hand is bound to let go: no need to work through the frames.
+  if (!may_stop_early) {
+    const double reach = arm.upper + arm.lower + body.grip_in_hand(grasp.side).norm() + 0.05;
+    for (const int f : {n / 4, n / 2, n}) {
+      if (f < 1) continue;
+      Vec3 shoulder;
+      Quat turn;
+      joint_world(s, base.root_positions[f], base.pose(f), arm.shoulder, shoulder, turn);
+      const double widest = std::min(door.max_angle, angle + f * max_turn);
+      bool any = false;
+      for (int k = 0; k <= 8 && !any; ++k)
+        any = (door.handle_point(angle + (widest - angle) * k / 8.0) - shoulder).norm() < reach;
+      if (!any) return 0;
+    }
+  }
   std::vector<Quat> pose(s.size());
   for (int f = 1; f <= n; ++f) {
     const Vec3& root = base.root_positions[f];
@@ -51,7 +60,6 @@ int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool m
     // The most the door may turn this frame first, then less, then not at all; a turn that
     // would stretch the arm near its end is kept only when nothing else holds (the handle would
     // run away from the hand).
-    const double reach = arm.upper + arm.lower;
     bool stretched = false;
     for (const double turn : {max_turn, 0.5 * max_turn, 0.25 * max_turn, 0.0, -1.0}) {
       if (turn < 0.0 && !stretched) break;
@@ -70,7 +78,7 @@ int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool m
       if (ik.status != IkStatus::Ok) continue;
       set_arm(arm, ik, pose.data());
       if (body.collides(root, pose.data(), obstacles, c.params.body_margin_m, grasp.side, true)) continue;
-      if (turn > 0.0 && !stretched && shoulder_distance(s, root, pose.data(), arm, g.wrist) > 0.93 * reach) {
+      if (turn > 0.0 && !stretched && ik.extension > 0.93) {
         stretched = true;
         stretched_angle = a;
         continue;
@@ -110,8 +118,15 @@ void DisplacementSkill::expand(const SearchNode& node, std::vector<Expansion>& o
     options.push_back(hold);
     bases.push_back(c.body.hold_base(node.graph_node, node.pose, hold.step.frames));
   }
+  // The world without the held door's leaf (which moves): walking into it rules an edge out at
+  // once, before any IK.
+  std::vector<Box> fixed = c.worlds.obstacles(node.world);
+  fixed.erase(fixed.begin() + static_cast<std::ptrdiff_t>(c.scene.boxes.size() + door));
   for (int e : graph_.out_edges[node.graph_node]) {
     const EdgeMove move = edge_move(graph_, node.pose, e, 0);
+    if (track_collides(*move.track, move.step.origin, fixed, c.params.body_margin_m, move.entry_shift,
+                       move.blend_frames))
+      continue;
     Expansion x;
     x.graph_node = graph_.edges[e].to;
     x.pose = move.end;

@@ -93,12 +93,10 @@ bool ManipulationBody::collides(const Vec3& root, const Quat* pose, const std::v
 }
 
 Vec3 ManipulationBody::grip_point(const Vec3& root, const Quat* pose, Side side) const {
-  const Skeleton& s = db_.skeleton;
-  std::vector<Vec3> wp(s.size());
-  std::vector<Quat> wr(s.size());
-  forward_kinematics(s, root, pose, wp.data(), wr.data());
-  const int w = arm(side).wrist;
-  return wp[w] + wr[w] * grip_in_hand(side);
+  Vec3 p;
+  Quat w;
+  joint_world(db_.skeleton, root, pose, arm(side).wrist, p, w);
+  return p + w * grip_in_hand(side);
 }
 
 Eigen::VectorXd ManipulationBody::arm_offsets(Side side, const Quat* base, const Quat* layered) const {
@@ -119,14 +117,15 @@ void ManipulationBody::apply_arm_offsets(Side side, const Eigen::VectorXd& c, co
 void ManipulationBody::turn_spine(const Vec3& root, Quat* pose, const Vec3& axis, double angle) const {
   if (spine_.empty() || std::abs(angle) < 1e-9) return;
   const Skeleton& s = db_.skeleton;
-  std::vector<Vec3> wp(s.size());
-  std::vector<Quat> wr(s.size());
-  forward_kinematics(s, root, pose, wp.data(), wr.data());
+  Vec3 p;
+  Quat w;
+  joint_world(s, root, pose, s.joints[spine_.front()].parent, p, w);
   // A turn about a world axis at each joint, conjugated by the parent's world rotation of the
   // unturned posture: the turns of the joints below then compose, joint k turning by k steps.
   const Quat step(Eigen::AngleAxisd(angle / static_cast<double>(spine_.size()), axis.normalized()));
-  for (int j : spine_) {
-    const Quat& parent = wr[s.joints[j].parent];
+  for (int j : spine_) {  // a chain: each joint's parent is the one before (w: the unturned parent)
+    const Quat parent = w;
+    w = w * pose[j];
     pose[j] = (parent.inverse() * step * parent * pose[j]).normalized();
   }
 }

@@ -21,10 +21,9 @@ GripTarget ManipulationContext::grip(int door, double angle, const Quat& hand_in
 
 double ManipulationContext::torso_turn(const Vec3& root, const Quat* pose, const Box& leaf, double previous,
                                        Vec3& axis) const {
-  const Skeleton& s = body.skeleton();
-  std::vector<Vec3> wp(s.size());
-  forward_kinematics(s, root, pose, wp.data());
-  const Vec3 chest = wp[body.spine().empty() ? 0 : body.spine().back()];
+  Vec3 chest;
+  Quat turn;
+  joint_world(body.skeleton(), root, pose, body.spine().empty() ? 0 : body.spine().back(), chest, turn);
   const Vec3 near = leaf.closest_point(chest);
   Vec3 toward(near.x() - chest.x(), 0.0, near.z() - chest.z());
   const double distance = toward.norm();

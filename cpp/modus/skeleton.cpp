@@ -13,7 +13,7 @@ int Skeleton::find(const std::string& name) const {
 void forward_kinematics(const Skeleton& skeleton, const Vec3& root_position, const Quat* local_rotations,
                         Vec3* world_positions, Quat* world_rotations) {
   const int n = skeleton.size();
-  std::vector<Quat> scratch;
+  thread_local std::vector<Quat> scratch;
   if (!world_rotations) {
     scratch.resize(n);
     world_rotations = scratch.data();
@@ -27,6 +27,20 @@ void forward_kinematics(const Skeleton& skeleton, const Vec3& root_position, con
       world_positions[i] = world_positions[j.parent] + world_rotations[j.parent] * j.offset;
       world_rotations[i] = world_rotations[j.parent] * local_rotations[i];
     }
+  }
+}
+
+void joint_world(const Skeleton& skeleton, const Vec3& root_position, const Quat* local_rotations, int joint,
+                 Vec3& position, Quat& rotation) {
+  int chain[64];
+  int n = 0;
+  for (int j = joint; j >= 0 && n < 64; j = skeleton.joints[j].parent) chain[n++] = j;
+  position = root_position;
+  rotation = Quat::Identity();
+  for (int k = n - 1; k >= 0; --k) {
+    const Joint& j = skeleton.joints[chain[k]];
+    if (j.parent >= 0) position += rotation * j.offset;
+    rotation = rotation * local_rotations[chain[k]];
   }
 }
 

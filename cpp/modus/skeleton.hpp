@@ -30,4 +30,8 @@ struct Skeleton {
 void forward_kinematics(const Skeleton& skeleton, const Vec3& root_position, const Quat* local_rotations,
                         Vec3* world_positions, Quat* world_rotations = nullptr);
 
+// One joint's world position and rotation: forward kinematics down its chain only.
+void joint_world(const Skeleton& skeleton, const Vec3& root_position, const Quat* local_rotations, int joint,
+                 Vec3& position, Quat& rotation);
+
 }  // namespace modus
