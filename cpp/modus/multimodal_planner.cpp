@@ -284,7 +284,6 @@ bool MultimodalSearch::run(double slice_ms) {
         const double h = s.heuristic(x.pose, world, x.step.mode);
         if (!std::isfinite(h)) continue;
         if (req.cull_max_nodes > 0 &&
-            (getenv("CULL_ALL") || x.step.mode == s.task.start_mode || x.step.mode == s.task.goal_mode) &&
             ++s.per_cell[cull_key(x.step.mode, x.pose, req.cull_cell_m)] > req.cull_max_nodes) {
           result.culled_nodes++;
           continue;
