@@ -18,6 +18,12 @@ function run(...args) {
   return { code: r.status, out: r.stdout, err: r.stderr, json: () => JSON.parse(r.stdout) };
 }
 
+// A summary without its times (plan_ms and each skill's ms), for comparing plans.
+function untimed(summary) {
+  const { plan_ms, skill_stats, ...rest } = summary;
+  return { ...rest, skill_stats: (skill_stats ?? []).map(({ ms, ...counts }) => counts) };
+}
+
 function writeTemp(name, text) {
   const file = path.join(tmp, name);
   writeFileSync(file, text);
@@ -33,6 +39,30 @@ test('graph --json reports the default database at 60 fps', () => {
   assert.equal(g.fps, 60);
   assert.ok(g.frames > 1400 && g.frames < 1700, `frames ${g.frames}`);
   assert.ok(g.nodes >= 10 && g.edges > g.nodes);
+});
+
+test('plan opens the door: modes in order, the door figures, and --out writes the whole plan', () => {
+  const out = path.join(tmp, 'door-plan.json');
+  const r = run('plan', scene('door'), '--json', '--seed', '1', '--out', out);
+  assert.equal(r.code, 0, r.err);
+  const p = r.json();
+  assert.deepEqual(p.modes, ['locomotion', 'reach', 'open', 'release', 'through']);
+  assert.equal(p.collisions, 0);
+  assert.equal(p.self_collisions, 0);
+  assert.equal(p.passed_doorway, true);
+  assert.ok(p.door_max_angle_deg >= p.door_angle_at_passage_deg && p.door_angle_at_passage_deg > 10, JSON.stringify(p));
+  assert.ok(p.hand_target_error_m <= 0.01);
+  assert.ok(p.contact_frames > 10);
+  assert.deepEqual(p.skill_stats.map((s) => s.skill), ['locomotion', 'reach', 'displace', 'release', 'locomotion']);
+  const plan = JSON.parse(readFileSync(out, 'utf8'));
+  assert.equal(plan.frames.length, p.frames);
+  assert.equal(plan.fps, 60);
+  assert.equal(plan.skeleton.joints.length, plan.frames[0].rotations.length);
+  assert.equal(plan.objects[0].kind, 'door');
+  assert.equal(plan.objects[0].angle_deg.length, p.frames);
+  assert.equal(Math.max(...plan.objects[0].angle_deg), p.door_max_angle_deg);
+  assert.deepEqual([...new Set(plan.frames.map((f) => f.mode))], p.modes);
+  assert.equal(plan.frames.filter((f) => f.contact).length, p.contact_frames);
 });
 
 test('plan solves both shipped scenes and writes a 60 fps BVH in metres', () => {
@@ -60,10 +90,8 @@ test('plan solves both shipped scenes and writes a 60 fps BVH in metres', () => 
 });
 
 test('the same seed gives the same plan', () => {
-  const a = run('plan', scene('obstacles'), '--json', '--seed', '9').json();
-  const b = run('plan', scene('obstacles'), '--json', '--seed', '9').json();
-  delete a.plan_ms;
-  delete b.plan_ms;
+  const a = untimed(run('plan', scene('obstacles'), '--json', '--seed', '9').json());
+  const b = untimed(run('plan', scene('obstacles'), '--json', '--seed', '9').json());
   assert.deepEqual(a, b);
 });
 
@@ -139,10 +167,8 @@ test('graph --out writes a graph file that plan --graph uses, and refuses for ot
   const file = path.join(tmp, 'g.bin');
   let r = run('graph', '--json', '--out', file);
   assert.equal(r.code, 0, r.err);
-  const built = run('plan', scene('corridor'), '--json', '--seed', '3').json();
-  const loaded = run('plan', scene('corridor'), '--json', '--seed', '3', '--graph', file).json();
-  delete built.plan_ms;
-  delete loaded.plan_ms;
+  const built = untimed(run('plan', scene('corridor'), '--json', '--seed', '3').json());
+  const loaded = untimed(run('plan', scene('corridor'), '--json', '--seed', '3', '--graph', file).json());
   assert.deepEqual(loaded, built);
   r = run('plan', scene('corridor'), '--graph', file, '--bvh', path.join(root, 'data/mocap/cmu69/69_01.bvh'));
   assert.equal(r.code, 2);

@@ -27,9 +27,10 @@ async function loadPlanner() {
   return { Module, planner, graph };
 }
 
+// Everything but the times.
 const comparable = (summary) => {
-  const { plan_ms, ...rest } = summary;
-  return rest;
+  const { plan_ms, skill_stats, ...rest } = summary;
+  return { ...rest, skill_stats: (skill_stats ?? []).map(({ ms, ...counts }) => counts) };
 };
 
 test('graph summary matches native', async () => {
@@ -54,6 +55,23 @@ test('plans match native for both shipped scenes and several seeds', async () =>
       // The motion handed to the page has the announced shape.
       assert.equal(planner.motionView().length, planner.motionFrames() * planner.motionStride());
       assert.equal(planner.pathView().length, planner.motionFrames() * 2);
+    }
+  }
+});
+
+test('door plans match native: the same plan, the same door track', async () => {
+  const { planner } = await loadPlanner();
+  for (const scene of ['door', 'door_obstacles']) {
+    const file = path.join(root, 'assets/scenes', `${scene}.json`);
+    const sceneJson = readFileSync(file, 'utf8');
+    assert.equal(planner.setScene(sceneJson), '');
+    const goal = JSON.parse(sceneJson).goal.position;
+    for (const seed of [1, 6, 7]) {
+      const wasm = JSON.parse(planner.plan(goal[0], goal[1], seed, 60));
+      const nat = JSON.parse(execFileSync(native, ['plan', file, '--json', '--seed', String(seed), '--time-limit', '60'], { encoding: 'utf8' }));
+      assert.equal(wasm.success, true, `${scene} seed ${seed}: ${wasm.reason}`);
+      assert.deepEqual(comparable(wasm), comparable(nat), `${scene} seed ${seed}`);
+      assert.deepEqual(wasm.modes, ['locomotion', 'reach', 'open', 'release', 'through']);
     }
   }
 });
