@@ -70,14 +70,17 @@ int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool m
       Vec3 next_axis = axis;
       const double next_torso = c.torso_turn(root, pose.data(), leaf, torso, next_axis);
       body.turn_spine(root, pose.data(), next_axis, next_torso);
+      // The body under the arm first (no IK needed to rule the frame out), then the arm.
+      if (body.collides(root, pose.data(), obstacles, c.params.body_margin_m, grasp.side,
+                        ManipulationBody::Parts::AllButArm))
+        continue;
       const GripTarget g = c.grip(grasp.door, a, rec.hand_in_leaf, grasp.side);
       const ArmIkResult ik = solve_arm_ik_search(
           s, arm, root, pose.data(), g.wrist, g.hand,
-          [&](const Quat* p) { return body.collides(root, p, obstacles, c.params.arm_margin_m, grasp.side, false); },
+          [&](const Quat* p) { return body.collides(root, p, obstacles, c.params.arm_margin_m, grasp.side); },
           deg_to_rad(5.0), swivel, deg_to_rad(60.0));
       if (ik.status != IkStatus::Ok) continue;
       set_arm(arm, ik, pose.data());
-      if (body.collides(root, pose.data(), obstacles, c.params.body_margin_m, grasp.side, true)) continue;
       if (turn > 0.0 && !stretched && ik.extension > 0.93) {
         stretched = true;
         stretched_angle = a;

@@ -1,5 +1,6 @@
 #include "modus/manipulation_body.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <string>
 
@@ -69,7 +70,7 @@ Motion ManipulationBody::hold_base(int graph_node, const GroundPose& pose, int f
 }
 
 bool ManipulationBody::collides(const Vec3& root, const Quat* pose, const std::vector<Box>& obstacles, double margin,
-                                Side side, bool whole_body) const {
+                                Side side, Parts parts) const {
   const Skeleton& s = db_.skeleton;
   thread_local std::vector<Vec3> wp, points;
   thread_local std::vector<Quat> wr;
@@ -82,13 +83,14 @@ bool ManipulationBody::collides(const Vec3& root, const Quat* pose, const std::v
       if (capsule_touches(points[2 * c], points[2 * c + 1], body_.capsules[c].radius + margin, b)) return true;
     return false;
   };
-  if (whole_body) {
+  const std::vector<int>& arm = arm_capsules_[static_cast<int>(side)];
+  if (parts == Parts::AllButArm) {
     for (size_t c = 0; c < body_.capsules.size(); ++c)
-      if (hits(static_cast<int>(c))) return true;
-  } else {
-    for (int c : arm_capsules_[static_cast<int>(side)])
-      if (hits(c)) return true;
+      if (std::find(arm.begin(), arm.end(), static_cast<int>(c)) == arm.end() && hits(static_cast<int>(c))) return true;
+    return false;
   }
+  for (int c : arm)
+    if (hits(c)) return true;
   return self_collision(body_, self_pairs_[static_cast<int>(side)], points) >= 0;
 }
 

@@ -32,10 +32,11 @@ class ManipulationBody {
   Motion step_base(const PlanStep& step, const GroundPose& step_start) const;
   Motion hold_base(int graph_node, const GroundPose& pose, int frames) const;
 
-  // True when the posture comes within `margin` of an obstacle (the arm's capsules only, or the
-  // whole body) or the arm goes into the body.
+  // True when the posture comes within `margin` of an obstacle: the arm's capsules (and then
+  // also when the arm goes into the body), or all the others (the body under an arm layer).
+  enum class Parts { Arm, AllButArm };
   bool collides(const Vec3& root, const Quat* pose, const std::vector<Box>& obstacles, double margin, Side side,
-                bool whole_body) const;
+                Parts parts = Parts::Arm) const;
   Vec3 grip_point(const Vec3& root, const Quat* pose, Side side) const;
 
   // The arm layer as nine numbers: rotation vectors of the shoulder, elbow and wrist

@@ -25,7 +25,7 @@ bool make_reach_problem(ManipulationContext& ctx, const Motion& base, const std:
     const Vec3 wrist = handle - hand * body.grip_in_hand(side);
     out.ik = solve_arm_ik_search(
         s, arm, root, base.pose(n), wrist, hand,
-        [&](const Quat* pose) { return body.collides(root, pose, obstacles, margin, side, false); },
+        [&](const Quat* pose) { return body.collides(root, pose, obstacles, margin, side); },
         deg_to_rad(ctx.params.swivel_step_deg));
     if (out.ik.status != IkStatus::Ok && out.ik.status != IkStatus::JointLimit) return false;
     if (pass == 1) break;
@@ -58,7 +58,7 @@ bool make_reach_problem(ManipulationContext& ctx, const Motion& base, const std:
     thread_local std::vector<Quat> pose;
     pose.assign(m->pose(f), m->pose(f) + m->joint_count);
     b->apply_arm_offsets(side, c, m->pose(f), pose.data());
-    return !b->collides(m->root_positions[f], pose.data(), obstacles, margin, side, false);
+    return !b->collides(m->root_positions[f], pose.data(), obstacles, margin, side);
   };
   return true;
 }

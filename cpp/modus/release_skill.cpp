@@ -58,7 +58,7 @@ void ReleaseSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
       body.turn_spine(base.root_positions[f], pose.data(), axis, torso * release_torso_share(f, n));
       const std::vector<Quat> turned = pose;
       body.apply_arm_offsets(side, offsets, turned.data(), pose.data());
-      return !body.collides(base.root_positions[f], pose.data(), obstacles, margin, side, false);
+      return !body.collides(base.root_positions[f], pose.data(), obstacles, margin, side);
     };
     const TimedRrtResult r = plan_timed_rrt(p, c.rng);
     if (!r.success) continue;
