@@ -74,7 +74,15 @@ demo: web
 	@echo "modus: serving the demo at http://127.0.0.1:$(PORT)/"
 	@cd web && PORT=$(PORT) npx vite preview --host 127.0.0.1 --port $(PORT) --strictPort
 
-bench: native wasm data
+# The benchmarks, with the RRT comparison against OMPL's RRTConnect: OMPL (Debian's
+# libompl-dev) is a benchmark-only dependency, installed here first when missing, so that
+# configuring build/native finds it.
+bench: deps
+	@dpkg-query -W -f='$${Status}' libompl-dev 2>/dev/null | grep -q "install ok installed" || { \
+	  echo "modus: installing Debian packages: libompl-dev (benchmarks only)"; \
+	  SUDO=""; [ "$$(id -u)" -eq 0 ] || SUDO="sudo"; \
+	  $$SUDO apt-get update -q && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -q --no-install-recommends libompl-dev; }
+	@$(MAKE) --no-print-directory native wasm data
 	@node bench/run.mjs
 
 format:

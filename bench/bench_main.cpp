@@ -2,43 +2,23 @@
 // bench/run.mjs runs it beside the WebAssembly build of the same code.
 #include <algorithm>
 #include <chrono>
-#include <fstream>
+#include <cstdlib>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
-#include "modus/manifest_json.hpp"
+#include "bench_support.hpp"
 #include "modus/planning_session.hpp"
 #include "modus/scene_json.hpp"
+#include "modus/task_json.hpp"
 
-namespace {
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
-}  // namespace
+using modus_bench::median;
+using modus_bench::read_text;
 
 int main(int argc, char** argv) {
   const std::string root = argc > 1 ? argv[1] : ".";
   const int runs = argc > 2 ? std::max(1, std::atoi(argv[2])) : 10;
   modus::PlanningSession session;
-  const modus::Manifest m = modus::parse_manifest_json(read_text(root + "/assets/mocap/cmu69.json"), "cmu69.json");
-  for (const modus::ManifestClip& c : m.clips) {
-    modus::ImportOptions o;
-    o.unit_m = m.unit_m;
-    o.first_frame = c.first_frame;
-    o.last_frame = c.last_frame;
-    session.add_clip(c.file, c.label, read_text(root + "/" + m.data_dir + "/" + c.file), o);
-  }
+  modus_bench::add_default_clips(session, root);
   std::vector<double> build;
   for (int i = 0; i < runs; ++i) build.push_back(session.build_graph());
   nlohmann::json out = {{"platform", "native"},
@@ -48,7 +28,9 @@ int main(int argc, char** argv) {
   // Plan times over seeds 1..runs: the search alone (plan_ms) and with synthesis and checks.
   auto measure = [&](const char* name, bool deformations, int cull_max) {
     const std::string path = root + "/assets/scenes/" + name + ".json";
-    session.set_scene(modus::parse_scene_json(read_text(path), path));
+    const std::string text = read_text(path);
+    session.set_scene(modus::parse_scene_json(text, path));
+    session.set_task(modus::parse_task_json(text, path, session.skill_names()));
     std::vector<double> times, search, expansions;
     int solved = 0;
     for (int seed = 1; seed <= runs; ++seed) {
@@ -59,6 +41,7 @@ int main(int argc, char** argv) {
       r.seed = static_cast<uint64_t>(seed);
       r.use_deformations = deformations;
       r.cull_max_nodes = cull_max;
+      r.time_limit_s = 60.0;
       const auto t0 = std::chrono::steady_clock::now();
       const modus::PlanOutcome& o = session.plan(r);
       times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
@@ -72,7 +55,7 @@ int main(int argc, char** argv) {
                           {"success_rate", static_cast<double>(solved) / runs}};
   };
   const int cull_default = modus::PlanRequest{}.cull_max_nodes;
-  for (const char* name : {"corridor", "obstacles", "narrow"}) {
+  for (const char* name : {"corridor", "obstacles", "narrow", "door", "door_obstacles"}) {
     const nlohmann::json m = measure(name, true, cull_default);
     out["plan_ms"][name] = m["plan_ms"];
     out["plan_total_ms"][name] = m["plan_total_ms"];
