@@ -10,6 +10,7 @@
 #include "modus/plan_types.hpp"
 #include "modus/random.hpp"
 #include "modus/scene.hpp"
+#include "modus/timed_rrt.hpp"
 #include "modus/world_state.hpp"
 
 namespace modus {
@@ -27,6 +28,9 @@ struct ManipulationParams {
   double torso_step_deg = 0.4;      // its change per frame
   double torso_near_m = 0.3;        // it turns away when the leaf comes this near the chest
   double swivel_step_deg = 10.0;
+  // The arm RRT's effort per partial motion: a skill that cannot move the arm soon gives the
+  // search back to other branches (which are many) rather than insisting on this one.
+  int rrt_iterations = 300;
 };
 
 // How a hand holds a handle: the hand's world orientation and the wrist's target position.
@@ -50,6 +54,11 @@ class ManipulationContext {
   Random rng;
 
   double fps() const { return fps_; }
+  TimedRrtOptions rrt_options() const {
+    TimedRrtOptions o;
+    o.max_iterations = params.rrt_iterations;
+    return o;
+  }
   void set_fps(double fps) { fps_ = fps; }
   // The obstacles of a world state with one door's leaf put at another angle.
   std::vector<Box> obstacles_with(int world, int door, double angle);

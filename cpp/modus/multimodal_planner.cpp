@@ -52,6 +52,10 @@ uint64_t state_key(int mode, int node, uint64_t world, const GroundPose& p, doub
          (static_cast<uint64_t>(iz) << 10) ^ static_cast<uint64_t>(ih) ^ (world * 0x9e3779b97f4a7c15ULL);
 }
 
+// The heuristic's floor keeps this far from every box: no root comes nearer (the torso and
+// the swinging arms stand out further), so gaps the body cannot use read as closed.
+constexpr double kFloorInflate = 0.15;
+
 // Behind doors left open the heuristic's floor keeps half a body's width from every box, so
 // that a gap the body cannot pass reads as closed (and the search does not flood the room in
 // front of a door opened too little).
@@ -110,7 +114,7 @@ struct MultimodalSearch::State {
         graph(g),
         req(r),
         scene(with_search_bounds(given_scene, r)),
-        floor(scene, r.goal_x, r.goal_z, r.floor_cell_m, 0.05),
+        floor(scene, r.goal_x, r.goal_z, r.floor_cell_m, kFloorInflate),
         t0(Clock::now()) {
     for (const TaskSkill& k : task.skills) {
       auto it = std::find_if(skill_set.begin(), skill_set.end(), [&](Skill* s) { return s->name() == k.skill; });
@@ -133,12 +137,26 @@ struct MultimodalSearch::State {
           }
     }
     heading_bin = deg_to_rad(req.closed_heading_deg);
+    // Modes whose way on goes through a skill acting at one place: h goes there, then on.
+    subgoal.resize(task.modes.size());
+    for (size_t m = 0; m < task.modes.size(); ++m)
+      for (int k : lambda[m]) {
+        double x, z;
+        if (task.skills[k].to_mode == static_cast<int>(m) || !skills[k]->floor_target(x, z)) continue;
+        auto to_target = std::make_shared<FloorDistance>(scene, x, z, req.floor_cell_m, kFloorInflate);
+        const double on = floor.at(x, z);
+        if (std::isfinite(on)) subgoal[m] = {to_target, on};
+        break;
+      }
   }
   double elapsed_ms() const { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
   double heuristic(const GroundPose& p, int world = 0, int mode = -1) const {
     const int left = mode < 0 ? 0 : modes_left[mode];
     if (left < 0) return std::numeric_limits<double>::infinity();
-    return std::max(0.0, floor_of(world).at(p.x, p.z) - req.goal_radius) + left * req.mode_change_cost_m;
+    const double changes = left * req.mode_change_cost_m;
+    if (mode >= 0 && subgoal[mode].first)
+      return std::max(0.0, subgoal[mode].first->at(p.x, p.z) - 0.5) + subgoal[mode].second + changes;
+    return std::max(0.0, floor_of(world).at(p.x, p.z) - req.goal_radius) + changes;
   }
   // The walking distance with the leaves a world state leaves settled, shared by the states
   // whose leaves stand alike (to a tenth of a degree).
@@ -173,6 +191,9 @@ struct MultimodalSearch::State {
   std::vector<Skill*> skills;
   std::vector<std::vector<int>> lambda;
   std::vector<int> modes_left;  // -1: the goal mode cannot follow
+  // Per mode, when set: the walking distance to where the mode's way on begins, and from there
+  // to the goal.
+  std::vector<std::pair<std::shared_ptr<FloorDistance>, double>> subgoal;
   double heading_bin = 0;
 
   PlanResult result;

@@ -82,6 +82,15 @@ std::vector<int> ReachSkill::doors_in_reach(const SearchNode& node) const {
   return doors;
 }
 
+bool ReachSkill::floor_target(double& x, double& z) const {
+  if (ctx_->scene.doors.empty()) return false;
+  const Door& d = ctx_->scene.doors[0];
+  const Vec3 p = d.handle_point(0.0) + 0.35 * d.front();
+  x = p.x();
+  z = p.z();
+  return true;
+}
+
 bool ReachSkill::can_activate(const SearchNode& node) const { return !doors_in_reach(node).empty(); }
 
 void ReachSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
@@ -98,7 +107,7 @@ void ReachSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
       if (!make_reach_problem(c, base, obstacles, d, angle, side, problem)) {
         continue;
       }
-      const TimedRrtResult r = plan_timed_rrt(problem.rrt, c.rng);
+      const TimedRrtResult r = plan_timed_rrt(problem.rrt, c.rng, c.rrt_options());
       if (!r.success) continue;
       records_.push_back({side, d, angle, problem.ik.swivel, problem.hand_in_leaf, r.path, r.direct});
       WorldState next = c.worlds[node.world];

@@ -56,11 +56,10 @@ void ReleaseSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
       thread_local std::vector<Quat> pose;
       pose.assign(base.pose(f), base.pose(f) + base.joint_count);
       body.turn_spine(base.root_positions[f], pose.data(), axis, torso * release_torso_share(f, n));
-      const std::vector<Quat> turned = pose;
-      body.apply_arm_offsets(side, offsets, turned.data(), pose.data());
+      body.apply_arm_offsets(side, offsets, pose.data(), pose.data());
       return !body.collides(base.root_positions[f], pose.data(), obstacles, margin, side);
     };
-    const TimedRrtResult r = plan_timed_rrt(p, c.rng);
+    const TimedRrtResult r = plan_timed_rrt(p, c.rng, c.rrt_options());
     if (!r.success) continue;
     records_.push_back({side, grasp.door, r.path, torso, axis});
     WorldState next = world;

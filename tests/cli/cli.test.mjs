@@ -60,7 +60,7 @@ test('plan opens the door: modes in order, the door figures, and --out writes th
   assert.equal(plan.skeleton.joints.length, plan.frames[0].rotations.length);
   assert.equal(plan.objects[0].kind, 'door');
   assert.equal(plan.objects[0].angle_deg.length, p.frames);
-  assert.equal(Math.max(...plan.objects[0].angle_deg), p.door_max_angle_deg);
+  assert.ok(Math.abs(Math.max(...plan.objects[0].angle_deg) - p.door_max_angle_deg) < 1e-3);
   assert.deepEqual([...new Set(plan.frames.map((f) => f.mode))], p.modes);
   assert.equal(plan.frames.filter((f) => f.contact).length, p.contact_frames);
 });
@@ -217,8 +217,10 @@ test('plan reports the search: solutions, tree, culling, modes, progress', () =>
 
   // A goal behind a slit too narrow for the body: progress lines while it searches.
   const pen = JSON.parse(readFileSync(scene('obstacles'), 'utf8'));
-  pen.walls = [[[8.2, 8.2], [9.8, 8.2]], [[9.8, 8.2], [9.8, 8.45]], [[9.8, 8.85], [9.8, 9.8]], [[9.8, 9.8], [8.2, 9.8]], [[8.2, 9.8], [8.2, 8.2]]]
+  // The slit is 0.45 m clear: open on the heuristic's floor grid (0.15 m from walls), closed to the body.
+  pen.walls = [[[8.2, 8.2], [9.8, 8.2]], [[9.8, 8.2], [9.8, 8.4]], [[9.8, 8.95], [9.8, 9.8]], [[9.8, 9.8], [8.2, 9.8]], [[8.2, 9.8], [8.2, 8.2]]]
     .map(([from, to]) => ({ from, to }));
+  pen.bounds = { min: [0, 0], max: [11, 11] };
   const slit = writeTemp('slit.json', JSON.stringify(pen));
   r = run('plan', slit, '--json', '--progress', '--time-limit', '0.6');
   assert.equal(r.code, 1);

@@ -77,6 +77,7 @@ TEST_CASE("the per-frame collision check sees a box put in the way") {
 TEST_CASE("unreachable goals fail with a reason, within the limits") {
   PlanningSession& s = test::default_session();
   Scene walled = test::load_scene("obstacles");
+  walled.max_x = walled.max_z = 11.0;  // room outside the pen
   // A closed pen around the goal.
   for (double yaw : {0.0, kPi / 2}) {
     for (double side : {-1.0, 1.0}) {
@@ -102,10 +103,11 @@ TEST_CASE("unreachable goals fail with a reason, within the limits") {
   }
   SECTION("a gap too narrow for the body: the search gives up within its time limit") {
     Scene gap = walled;
-    // The pen's last wall (x = 9.8, along z from 8.1 to 9.9) made shorter: a 0.25 m slit
-    // at its low end, open on the floor grid but too narrow for the body.
+    // The pen's last wall (x = 9.8, along z from 8.1 to 9.9) made shorter: a 0.42 m slit
+    // at its low end, open on the floor grid (which keeps 0.15 m from walls) but too narrow
+    // for the body.
     gap.boxes.back().half_x = 0.7;
-    gap.boxes.back().center_z = 9.0 + 0.2;
+    gap.boxes.back().center_z = 9.0 + 0.37;
     s.set_scene(gap);
     PlanRequest r = request_for(gap, 1);
     r.time_limit_s = 1.0;

@@ -145,9 +145,11 @@ TEST_CASE("grid culling caps the nodes per floor cell, mode and heading quadrant
 
 TEST_CASE("budgets and cancellation stop the search in time") {
   PlanningSession& s = test::default_session();
-  // A pen round the goal with a slit too narrow for the body: the search can never succeed.
+  // A pen round the goal with a slit too narrow for the body (0.42 m: open on the heuristic's
+  // floor grid, which keeps 0.15 m from walls): the search can never succeed.
   Scene pen = test::load_scene("obstacles");
   pen.boxes.clear();
+  pen.max_x = pen.max_z = 11.0;  // room outside the slit
   auto wall = [&](double cx, double cz, double hx, double yaw) {
     Box b;
     b.center_x = cx, b.center_z = cz, b.half_x = hx, b.half_z = 0.05, b.height = 2;
@@ -155,7 +157,7 @@ TEST_CASE("budgets and cancellation stop the search in time") {
     b.name = "pen";
     pen.boxes.push_back(b);
   };
-  wall(9.0, 8.2, 0.9, 0), wall(9.0, 9.8, 0.9, 0), wall(8.2, 9.0, 0.9, kPi / 2), wall(9.8, 9.2, 0.7, kPi / 2);
+  wall(9.0, 8.2, 0.9, 0), wall(9.0, 9.8, 0.9, 0), wall(8.2, 9.0, 0.9, kPi / 2), wall(9.8, 9.37, 0.7, kPi / 2);
   using Clock = std::chrono::steady_clock;
   SECTION("time limit") {
     PlanRequest req = request_for(pen, 1);
