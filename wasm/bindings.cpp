@@ -4,8 +4,11 @@
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
+#include <cstdint>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "modus/graph_plots.hpp"
 #include "modus/input_error.hpp"
@@ -134,6 +137,17 @@ class Planner {
   int motionStride() const { return 3 + 4 * session_.database().skeleton.size(); }
   val motionView() const { return val(emscripten::typed_memory_view(motion_.size(), motion_.data())); }
   val pathView() const { return val(emscripten::typed_memory_view(path_.size(), path_.data())); }
+  // The scene's objects and the hands in the last plan, one value per frame of its motion.
+  int doorCount() const { return static_cast<int>(door_angles_.size()); }
+  val doorAngleView(int door) const {
+    if (door < 0 || door >= doorCount()) return val(emscripten::typed_memory_view(size_t{0}, path_.data()));
+    const std::vector<float>& a = door_angles_[door];
+    return val(emscripten::typed_memory_view(a.size(), a.data()));
+  }
+  val frameModeView() const { return val(emscripten::typed_memory_view(frame_modes_.size(), frame_modes_.data())); }
+  val contactView() const { return val(emscripten::typed_memory_view(contact_.size(), contact_.data())); }
+  // JSON array of the mode names that frameModeView() indexes.
+  std::string modeNames() const { return nlohmann::json(mode_names_).dump(); }
   val mannequinGlb() {
     if (body_glb_.empty() && session_.has_graph())
       body_glb_ = modus::make_mannequin_glb(session_.database().skeleton, session_.body());
@@ -141,11 +155,12 @@ class Planner {
   }
 
  private:
-  // The motion and path of the last plan, as the page reads them.
+  // The motion, path, door tracks, modes and hand contact of the last plan, as the page reads them.
   void copy_motion() {
     motion_.clear();
     path_.clear();
-    const modus::Motion& m = session_.last_plan().synthesized.motion;
+    const modus::PlanOutcome& o = session_.last_plan();
+    const modus::Motion& m = o.synthesized.motion;
     for (int f = 0; f < m.frames(); ++f) {
       const modus::Vec3& p = m.root_positions[f];
       motion_.insert(motion_.end(), {float(p.x()), float(p.y()), float(p.z())});
@@ -155,10 +170,21 @@ class Planner {
       }
       path_.insert(path_.end(), {float(p.x()), float(p.z())});
     }
+    door_angles_.assign(o.door_angles.size(), {});
+    for (size_t d = 0; d < o.door_angles.size(); ++d)
+      door_angles_[d].assign(o.door_angles[d].begin(), o.door_angles[d].end());
+    frame_modes_.assign(o.frame_modes.begin(), o.frame_modes.end());
+    mode_names_ = session_.task().modes;
+    contact_.clear();
+    for (const modus::HandContact& c : o.contact) contact_.push_back(c.door);
   }
 
   modus::PlanningSession session_;
   std::vector<float> motion_, path_;
+  std::vector<std::vector<float>> door_angles_;  // [door][frame], radians
+  std::vector<int32_t> frame_modes_;             // per frame: index into mode_names_
+  std::vector<int32_t> contact_;                 // per frame: the door a hand holds, or -1
+  std::vector<std::string> mode_names_;          // the plan's task modes
   std::vector<uint8_t> body_glb_;
 };
 
@@ -184,5 +210,10 @@ EMSCRIPTEN_BINDINGS(modus) {
       .function("motionStride", &Planner::motionStride)
       .function("motionView", &Planner::motionView)
       .function("pathView", &Planner::pathView)
+      .function("doorCount", &Planner::doorCount)
+      .function("doorAngleView", &Planner::doorAngleView)
+      .function("frameModeView", &Planner::frameModeView)
+      .function("contactView", &Planner::contactView)
+      .function("modeNames", &Planner::modeNames)
       .function("mannequinGlb", &Planner::mannequinGlb);
 }

@@ -16,6 +16,21 @@ export interface GraphSummary {
   [key: string]: unknown;
 }
 
+export interface DoorSummary {
+  name: string; // "doors[0]", ...
+  max_angle_deg: number; // the widest the door stood open
+  angle_at_passage_deg: number | null; // its angle when the root crossed the doorway; null: never crossed
+  passed: boolean;
+}
+
+export interface SkillStats {
+  skill: string;
+  from: string; // the mode the skill starts from
+  calls: number;
+  children: number;
+  ms: number;
+}
+
 export interface PlanSummary {
   success: boolean;
   reason?: string; // set when success is false
@@ -26,6 +41,15 @@ export interface PlanSummary {
   expansions: number;
   goal_error_m: number;
   collisions: number;
+  skill_stats: SkillStats[];
+  self_collisions?: number; // successful plans
+  // Successful plans in scenes with doors: the first door's figures, and every door's.
+  door_max_angle_deg?: number;
+  door_angle_at_passage_deg?: number | null;
+  passed_doorway?: boolean;
+  doors?: DoorSummary[];
+  hand_target_error_m?: number; // the largest grip-to-handle distance over the contact frames
+  contact_frames?: number; // frames in which a hand holds a handle
   [key: string]: unknown;
 }
 
@@ -73,6 +97,17 @@ export declare class Planner {
   motionView(): Float32Array;
   /** Ground-projected root per frame: x, z pairs. */
   pathView(): Float32Array;
+  /** Doors with a track in the last successful plan (the scene's doors, in scene order). */
+  doorCount(): number;
+  /** The opening angle of door `door` per frame of the last plan, radians (0 closed); empty
+   *  for a door index out of range. */
+  doorAngleView(door: number): Float32Array;
+  /** Per frame of the last plan: the mode it was made in, as an index into modeNames(). */
+  frameModeView(): Int32Array;
+  /** Per frame of the last plan: the door whose handle a hand holds, -1 for none. */
+  contactView(): Int32Array;
+  /** JSON array of the last plan's mode names (the task's modes, e.g. ["locomotion"]). */
+  modeNames(): string;
   /** A skinned mannequin of the database skeleton as GLB bytes (load with GLTFLoader.parse). */
   mannequinGlb(): Uint8Array;
   delete(): void;

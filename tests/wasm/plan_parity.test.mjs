@@ -105,9 +105,11 @@ test('the mannequin is a GLB with one node per joint', async () => {
 test('sliced planning reports progress, honours cancel, and exports the search tree', async () => {
   const { planner } = await loadPlanner();
   const scene = JSON.parse(readFileSync(path.join(root, 'assets/scenes/obstacles.json'), 'utf8'));
-  // A pen round the goal with a slit too narrow for the body: the search never succeeds.
-  scene.walls = [[[8.2, 8.2], [9.8, 8.2]], [[9.8, 8.2], [9.8, 8.45]], [[9.8, 8.85], [9.8, 9.8]], [[9.8, 9.8], [8.2, 9.8]], [[8.2, 9.8], [8.2, 8.2]]]
+  // A pen round the goal with a slit too narrow for the body (0.45 m clear: open on the
+  // heuristic's floor grid, which keeps 0.15 m from walls): the search never succeeds.
+  scene.walls = [[[8.2, 8.2], [9.8, 8.2]], [[9.8, 8.2], [9.8, 8.4]], [[9.8, 8.95], [9.8, 9.8]], [[9.8, 9.8], [8.2, 9.8]], [[8.2, 9.8], [8.2, 8.2]]]
     .map(([from, to]) => ({ from, to }));
+  scene.bounds = { min: [0, 0], max: [11, 11] };
   assert.equal(planner.setScene(JSON.stringify(scene)), '');
   assert.equal(planner.planBegin(9, 9, 1, 60), '');
   let slices = 0;

@@ -11,6 +11,9 @@ import { PlannerClient } from './planner-client.js';
 const DEG = Math.PI / 180;
 /** A pointer that moves less than this between down and up is a click, not an orbit drag. */
 const CLICK_SLOP_PX = 5;
+/** Planning time limits, seconds: door scenes search manipulation too and need longer. */
+const TIME_LIMIT_S = 10;
+const DOOR_TIME_LIMIT_S = 30;
 
 /**
  * The demo page: ties the viewer, scene, character, playback, panel and planner client
@@ -75,8 +78,12 @@ export class ModusApp {
     this.playback = new Playback(
       { button: panel.playButton, slider: panel.scrubber, label: panel.timeLabel },
       {
+        // The character, the doors and the mode label show the same frame, also when scrubbing.
         onFrame: (frame) => {
           if (this.motion && this.character) this.character.applyFrame(this.motion.motion, this.motion.stride, frame);
+          this.sceneView.showDoorFrame(this.motion?.doors ?? null, frame);
+          const info = this.frameInfo;
+          this.panel.showFrameMode(info?.mode ?? null, info?.contact ?? false);
           this.viewer.invalidate();
         },
         onPlayingChange: (playing) => {
@@ -147,15 +154,18 @@ export class ModusApp {
   }
 
   /**
-   * Plans from the scene start to (x, z), then plays the motion in a loop; the search
-   * tree is drawn (success or not). Resolves with the module's plan summary, also when the
-   * planner reported success: false (the page then shows the error) and when the plan was
-   * cancelled (reason "cancelled": the page is then ready again); rejects for other failures.
+   * Plans from the scene start to (x, z), then plays the motion in a loop (the doors move
+   * with the character); the search tree is drawn (success or not). Resolves with the
+   * module's plan summary, also when the planner reported success: false (the page then
+   * shows the error) and when the plan was cancelled (reason "cancelled": the page is then
+   * ready again); rejects for other failures. The time limit defaults to 10 s, 30 s in
+   * scenes with doors.
    * @param {{x: number, z: number, seed?: number, timeLimit?: number}} goal
    * @returns {Promise<object>}
    */
-  plan({ x, z, seed = 1, timeLimit = 10 }) {
+  plan({ x, z, seed = 1, timeLimit }) {
     return this._enqueue(async () => {
+      timeLimit ??= this.scene?.doors?.length > 0 ? DOOR_TIME_LIMIT_S : TIME_LIMIT_S;
       x = Number(x);
       z = Number(z);
       if (!Number.isFinite(x) || !Number.isFinite(z)) throw new Error('plan: the goal needs numeric x and z');
@@ -204,6 +214,27 @@ export class ModusApp {
     this.panel.treeToggle.checked = Boolean(visible);
     this.sceneView.setTreeVisible(Boolean(visible));
     this.viewer.invalidate();
+  }
+
+  /**
+   * The shown frame of the plan: its index, the mode it was made in and whether a hand holds
+   * a door's handle (contact: the door's index, -1 for none); null without a plan.
+   * @returns {{frame: number, frames: number, mode: string, contact: boolean, door: number} | null}
+   */
+  get frameInfo() {
+    const m = this.motion;
+    if (!m || m.frames === 0) return null;
+    const frame = this.playback.frame;
+    const door = m.contact?.[frame] ?? -1;
+    return { frame, frames: m.frames, mode: m.modeNames?.[m.frameModes?.[frame]] ?? '', contact: door >= 0, door };
+  }
+
+  /**
+   * What the door meshes show, per door of the scene: {name, angle (set, radians), meshAngle
+   * (read back from the leaf mesh), grip (the handle's world position)}.
+   */
+  get doorStats() {
+    return this.sceneView.doorStats();
   }
 
   /**
@@ -322,10 +353,12 @@ export class ModusApp {
     this.panel.showPictures(info.plots, plotsError);
   }
 
-  /** Drops the shown motion, path and search tree; the character waits at the start. */
+  /** Drops the shown motion, path and search tree; the character waits at the start, the doors stand closed. */
   _clearMotion() {
     this.motion = null;
     this.playback.setMotion(0, 60);
+    this.sceneView.showDoorFrame(null, 0);
+    this.panel.showFrameMode(null, false);
     this.sceneView.setPath(null);
     this._showTree(null);
     this._showCharacterAtStart();

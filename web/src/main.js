@@ -11,7 +11,8 @@ const app = new ModusApp({
 /**
  * Scripting surface of the page.
  * - plan({x, z, seed?, timeLimit?}) → Promise<PlanSummary> (also for success: false, and with
- *   reason "cancelled" after cancel(); rejects on other errors)
+ *   reason "cancelled" after cancel(); rejects on other errors); timeLimit defaults to 10 s, 30 s
+ *   in scenes with doors
  * - cancel() → Promise<{cancelled: number[]}>: stops the running plan (status back to ready)
  * - setScene(name) → Promise<void>  (a shipped scene, see `scenes`)
  * - setSceneObject(scene, name = 'custom') → Promise<void>  (a scene object, assets/scenes format)
@@ -23,6 +24,9 @@ const app = new ModusApp({
  *   expansions, frontier, bestDistance, solutions, elapsedMs), oldest first
  * - treeStats: what the search tree view draws ({nodes, solutions, segments, locomotion,
  *   manipulation, branch, visible}); showTree: get / set the "Show search tree" toggle
+ * - doors: what the door meshes show, per door of the scene ({name, angle, meshAngle: read back
+ *   from the leaf mesh, radians; grip: the handle's world position}); closed (0) without a plan
+ * - frame: the plan's frame shown ({frame, frames, mode, contact, door}) or null without a plan
  */
 window.modus = {
   app,
@@ -39,6 +43,8 @@ window.modus = {
   get database() { return app.database; },
   get progressLog() { return app.progressLog; },
   get treeStats() { return app.treeStats; },
+  get doors() { return app.doorStats; },
+  get frame() { return app.frameInfo; },
   get showTree() { return app.panel.treeToggle.checked; },
   set showTree(visible) { app.setTreeVisible(visible); },
 };

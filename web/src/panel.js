@@ -33,6 +33,7 @@ export class Panel {
     this.playButton = /** @type {HTMLButtonElement} */ ($('play-button'));
     this.scrubber = /** @type {HTMLInputElement} */ ($('scrubber'));
     this.timeLabel = $('time-label');
+    this.modeLabel = $('mode-label');
     this.progress = $('progress');
     this.progressTrack = $('progress-track');
     this.progressFill = $('progress-fill');
@@ -211,6 +212,7 @@ export class Panel {
         ['Plan time', unit(summary.plan_ms, 0, 'ms')],
         ['Expansions', fmt(summary.expansions, 0)],
       ];
+    if (summary.success && Array.isArray(summary.doors)) rows.push(...doorRows(summary.doors));
     if (Array.isArray(summary.modes) && summary.modes.length > 0) {
       rows.push(['Modes', compressModes(summary.modes)]);
     }
@@ -232,6 +234,17 @@ export class Panel {
       reason.classList.add('reason');
       this.summary.append(reason);
     }
+  }
+
+  /**
+   * The mode of the frame shown, in the playback bar ("open · hand on handle"); null hides it.
+   * @param {string | null} mode @param {boolean} contact  whether a hand holds a door's handle
+   */
+  showFrameMode(mode, contact) {
+    const text = mode ? (contact ? `${mode} · hand on handle` : mode) : '';
+    if (this.modeLabel.textContent !== text) this.modeLabel.textContent = text;
+    this.modeLabel.hidden = !mode;
+    this.modeLabel.dataset.mode = mode ?? '';
   }
 
   /**
@@ -337,11 +350,32 @@ function unit(value, digits, suffix) {
   return text === '–' ? text : `${text} ${suffix}`;
 }
 
+/** "78.8°" @param {unknown} value */
+function degrees(value) {
+  const text = fmt(value, 1);
+  return text === '–' ? text : `${text}°`;
+}
+
 /** "0.320 / 0.341 m/s" @param {unknown} plan @param {unknown} source */
 function slide(plan, source) {
   const a = fmt(plan, 3);
   const b = fmt(source, 3);
   return a === '–' && b === '–' ? '–' : `${a} / ${b} m/s`;
+}
+
+/**
+ * Summary rows of a plan's doors: the widest each stood open and its angle when the
+ * character passed the doorway ("not passed" when it did not); one door's rows say "Door".
+ * @param {{name?: string, max_angle_deg?: number, angle_at_passage_deg?: number | null, passed?: boolean}[]} doors
+ * @returns {[string, string][]}
+ */
+function doorRows(doors) {
+  return doors.flatMap((door, i) => {
+    const label = doors.length === 1 ? 'Door' : `Door ${door.name ?? i}`;
+    const passage = door.passed === false || door.angle_at_passage_deg === null ? 'not passed'
+      : degrees(door.angle_at_passage_deg);
+    return [[`${label} opened`, degrees(door.max_angle_deg)], [`${label} at passage`, passage]];
+  });
 }
 
 /** "walk, walk, turn" → "walk ×2 → turn" @param {string[]} modes */

@@ -26,10 +26,12 @@ export class Playback {
     this._time = 0; // seconds into the motion
 
     button.addEventListener('click', () => (this.playing ? this.pause() : this.play()));
-    // Dragging the scrubber pauses and shows the chosen frame.
+    // Dragging the scrubber pauses and shows the chosen frame (read first: pausing redraws
+    // the scrubber at the frame being played).
     slider.addEventListener('input', () => {
+      const frame = Number(slider.value);
       this.pause();
-      this.seek(Number(slider.value));
+      this.seek(frame);
     });
     this._render();
   }

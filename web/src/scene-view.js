@@ -2,6 +2,7 @@ import * as THREE from 'three';
 import { Line2 } from 'three/addons/lines/Line2.js';
 import { LineGeometry } from 'three/addons/lines/LineGeometry.js';
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
+import { DoorView } from './door-view.js';
 
 const DEG = Math.PI / 180;
 
@@ -30,7 +31,8 @@ const BRANCH_NODE_RADIUS = 0.04;
 
 /**
  * Three.js meshes of one scene (the assets/scenes/*.json format): floor with grid, boxes,
- * walls, start and goal markers, and the planned ground path. Everything lives in `group`.
+ * walls, doors (DoorView, opened by showDoorFrame), start and goal markers, and the planned
+ * ground path. Everything lives in `group`.
  *
  * Scene conventions: x, z on the floor (metres), Y up; yaw and heading are rotations
  * about +Y in degrees, 0 facing +Z, positive counter-clockwise seen from above.
@@ -46,6 +48,8 @@ export class SceneView {
 
     /** Floor rectangle in x, z: the scene's bounds, or the extent of its content. */
     this.bounds = { min: [-5, -5], max: [5, 5] };
+    /** @type {DoorView[]} the scene's doors, in scene order (names "doors[0]", …) */
+    this.doors = [];
 
     this._goal = this._makeGoalMarker(0.25);
     this._hover = this._makeRing(0.16, 0.2, COLORS.hover, 0.55);
@@ -76,16 +80,18 @@ export class SceneView {
   }
 
   /**
-   * Replaces the content with this scene's floor, obstacles and markers.
+   * Replaces the content with this scene's floor, obstacles, doors (closed) and markers.
    * @param {object} scene  Parsed scene JSON.
    */
   build(scene) {
     this._disposeContent();
+    this.doors = [];
     this.setPath(null);
 
     const boxes = Array.isArray(scene.boxes) ? scene.boxes : [];
     const walls = Array.isArray(scene.walls) ? scene.walls : [];
-    this.bounds = floorBounds(scene, boxes, walls);
+    const doors = Array.isArray(scene.doors) ? scene.doors : [];
+    this.bounds = floorBounds(scene, boxes, walls, doors);
     this._addFloor(this.bounds, Boolean(scene.bounds));
 
     const boxMaterial = new THREE.MeshStandardMaterial({ color: COLORS.box, roughness: 0.75 });
@@ -111,6 +117,10 @@ export class SceneView {
       mesh.rotation.y = Math.atan2(-dz, dx); // local +X along from → to
     }
 
+    // Doors stand closed until a plan's tracks open them.
+    this.doors = doors.map((door, i) => new DoorView(door, `doors[${i}]`));
+    for (const door of this.doors) this._content.add(door.group);
+
     if (scene.start?.position) {
       const start = this._makeStartMarker();
       start.position.set(scene.start.position[0], 0, scene.start.position[1]);
@@ -125,6 +135,29 @@ export class SceneView {
     this.group.add(this._goal);
     const goal = scene.goal?.position ?? scene.start?.position ?? [0, 0];
     this.setGoal(goal[0], goal[1]);
+  }
+
+  /**
+   * Opens every door as its track says at `frame` (tracks in scene order, as a plan result's
+   * `doors`); doors without a track, or all of them when `tracks` is null, stand closed.
+   * @param {import('./worker/protocol.js').DoorTrack[] | null} tracks
+   * @param {number} frame
+   */
+  showDoorFrame(tracks, frame) {
+    this.doors.forEach((door, i) => {
+      const angles = tracks?.[i]?.angles;
+      door.setAngle(angles && angles.length > 0 ? angles[Math.min(Math.max(frame, 0), angles.length - 1)] : 0);
+    });
+  }
+
+  /**
+   * What the door meshes show: per door its name, the angle set and the angle its leaf mesh
+   * stands at (read back from the mesh), radians, and the handle's grip position.
+   * @returns {{name: string, angle: number, meshAngle: number, grip: number[]}[]}
+   */
+  doorStats() {
+    return this.doors.map((door) => ({ name: door.name, angle: door.angle, meshAngle: door.measuredAngle(),
+      grip: door.gripPosition() }));
   }
 
   /** Moves the goal marker. @param {number} x @param {number} z */
@@ -396,7 +429,7 @@ function disposeTree(root) {
  * The floor rectangle: scene.bounds if given, else everything in the scene plus a margin.
  * @returns {{min: number[], max: number[]}}
  */
-function floorBounds(scene, boxes, walls) {
+function floorBounds(scene, boxes, walls, doors) {
   if (scene.bounds?.min && scene.bounds?.max) {
     return { min: [...scene.bounds.min], max: [...scene.bounds.max] };
   }
@@ -405,6 +438,7 @@ function floorBounds(scene, boxes, walls) {
   const add = (p, r = 0) => { xs.push(p[0] - r, p[0] + r); zs.push(p[1] - r, p[1] + r); };
   for (const wall of walls) { add(wall.from, wall.thickness ?? 0); add(wall.to, wall.thickness ?? 0); }
   for (const box of boxes) add(box.center, Math.hypot(box.size[0], box.size[1]) / 2);
+  for (const door of doors) if (Array.isArray(door?.center)) add(door.center, door.width ?? 0.9);
   if (scene.start?.position) add(scene.start.position, 0.5);
   if (scene.goal?.position) add(scene.goal.position, 0.5);
   if (xs.length === 0) return { min: [-5, -5], max: [5, 5] };

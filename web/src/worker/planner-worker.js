@@ -220,10 +220,39 @@ async function plan({ id, x, z, seed = 1, timeLimit = 10 }) {
   if (stride <= 3 || motion.length < frames * stride) {
     throw new Error(`plan: motion has ${motion.length} floats, expected ${frames} × ${stride}`);
   }
+  const { doors, modeNames, frameModes, contact } = planTracks(p, summary, frames);
   return {
-    result: { summary, motion, stride, frames, fps, path, tree },
-    transfer: [motion.buffer, path.buffer, ...treeTransfer(tree)],
+    result: { summary, motion, stride, frames, fps, path, doors, modeNames, frameModes, contact, tree },
+    transfer: [motion.buffer, path.buffer, ...doors.map((d) => d.angles.buffer), frameModes.buffer, contact.buffer,
+      ...treeTransfer(tree)],
   };
+}
+
+/**
+ * The last plan's per-frame tracks beside the character's motion: every door's opening
+ * angle, the mode of each frame and the door a hand holds. Copies of the heap views, each
+ * checked to have one value per frame.
+ * @param {any} p @param {object} summary @param {number} frames
+ * @returns {{doors: import('./protocol.js').DoorTrack[], modeNames: string[], frameModes: Int32Array,
+ *   contact: Int32Array}}
+ */
+function planTracks(p, summary, frames) {
+  const perFrame = (array, what) => {
+    if (array.length !== frames) throw new Error(`plan: ${what} has ${array.length} values, expected ${frames}`);
+    return array;
+  };
+  const doors = [];
+  const count = p.doorCount();
+  for (let d = 0; d < count; d++) {
+    const name = String(summary.doors?.[d]?.name ?? `doors[${d}]`);
+    doors.push({ name, angles: perFrame(new Float32Array(p.doorAngleView(d)), `the track of ${name}`) });
+  }
+  const modeNames = parseJsonResult(p.modeNames(), 'modeNames');
+  if (!Array.isArray(modeNames) || modeNames.length === 0) throw new Error('modeNames: no modes');
+  const frameModes = perFrame(new Int32Array(p.frameModeView()), 'the frame modes');
+  if (frameModes.some((m) => m < 0 || m >= modeNames.length)) throw new Error('plan: a frame mode out of range');
+  const contact = perFrame(new Int32Array(p.contactView()), 'the hand contact');
+  return { doors, modeNames: modeNames.map(String), frameModes, contact };
 }
 
 /**

@@ -20,8 +20,9 @@
 // running plan within a slice; that plan then fails with reason "cancelled" (an error
 // response with the summary, like any failed plan).
 //
-// Large arrays in results (motion, path, mannequin) are copies of the module's heap views,
-// moved with the postMessage transfer list: the wasm heap itself is never transferred.
+// Large arrays in results (motion, path, door tracks, frame modes, contact, mannequin) are
+// copies of the module's heap views, moved with the postMessage transfer list: the wasm heap
+// itself is never transferred.
 //
 // An error never kills the worker: every module failure (non-empty error string, JSON with
 // "error", plan summary with success:false, thrown exception) becomes an error response,
@@ -119,7 +120,8 @@ export const ProgressStage = Object.freeze({
  * @property {number} x          Goal x (metres).
  * @property {number} z          Goal z (metres).
  * @property {number} seed       Random seed (the page uses 1).
- * @property {number} timeLimit  Planning time limit in seconds (the page uses 10).
+ * @property {number} timeLimit  Planning time limit in seconds (the page uses 10, and 30 for
+ *                               scenes with doors).
  */
 
 /**
@@ -188,7 +190,19 @@ export const ProgressStage = Object.freeze({
  * @property {number} frames          Number of frames.
  * @property {number} fps             Frames per second of the motion (60).
  * @property {Float32Array} path      Ground path: x, z pairs, one per frame.
+ * @property {DoorTrack[]} doors      One track per door of the scene, in scene order (empty without doors).
+ * @property {string[]} modeNames     The task's modes (the scene's task.modes; ["locomotion"] without a task).
+ * @property {Int32Array} frameModes  Per frame: the mode it was made in, as an index into modeNames.
+ * @property {Int32Array} contact     Per frame: the door (index into doors) a hand holds, -1 for none.
  * @property {SearchTree | null} tree The plan's search tree (null if the module could not give it).
+ */
+
+/**
+ * How one door of the scene moves during a planned motion.
+ * @typedef {object} DoorTrack
+ * @property {string} name          The door's name in the plan summary ("doors[0]", …).
+ * @property {Float32Array} angles  Opening angle per frame, radians (0 closed; the scene's
+ *                                  hinge and opens fields give the direction).
  */
 
 /**
