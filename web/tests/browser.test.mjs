@@ -207,6 +207,22 @@ describe('Modus page in headless Chromium', { timeout: 420_000 }, () => {
     }
   });
 
+  // One viewport screenshot, saved under build/browser (an element screenshot of a WebGL
+  // canvas is slow in software rendering), and a check that the canvas, where no panel or bar
+  // covers it, is not blank.
+  async function screenshotCanvas(name) {
+    const shot = await page.screenshot();
+    mkdirSync(shotDir, { recursive: true });
+    writeFileSync(join(shotDir, name), shot);
+    const free = await page.evaluate(() => {
+      const panel = document.querySelector('.panel').getBoundingClientRect();
+      const bar = document.querySelector('.playbar').getBoundingClientRect();
+      return { x: panel.right + 8, y: 8, width: window.innerWidth - panel.right - 16, height: bar.top - 16 };
+    });
+    const stats = pngStats(shot, free);
+    assert.ok(stats.stddev > 8 && stats.colours > 50, `canvas looks blank: ${JSON.stringify(stats)}`);
+  }
+
   test('starts up: status becomes ready', async () => {
     assert.equal(await waitForStatus('ready', STARTUP_MS), 'ready');
     assert.equal(await page.evaluate(() => window.crossOriginIsolated), true, 'COOP/COEP headers missing');
@@ -280,18 +296,7 @@ describe('Modus page in headless Chromium', { timeout: 420_000 }, () => {
     await page.waitForTimeout(1_000);
     assert.equal(await status(), 'playing', 'playback stopped');
 
-    // One viewport screenshot (an element screenshot of a WebGL canvas is slow in software
-    // rendering); measure it only where no panel or bar covers the canvas.
-    const shot = await page.screenshot();
-    mkdirSync(shotDir, { recursive: true });
-    writeFileSync(join(shotDir, 'demo.png'), shot);
-    const free = await page.evaluate(() => {
-      const panel = document.querySelector('.panel').getBoundingClientRect();
-      const bar = document.querySelector('.playbar').getBoundingClientRect();
-      return { x: panel.right + 8, y: 8, width: window.innerWidth - panel.right - 16, height: bar.top - 16 };
-    });
-    const stats = pngStats(shot, free);
-    assert.ok(stats.stddev > 8 && stats.colours > 50, `canvas looks blank: ${JSON.stringify(stats)}`);
+    await screenshotCanvas('demo.png');
   });
 
   test('clicking the floor sets the goal and plans', async () => {
@@ -595,16 +600,7 @@ describe('Modus page in headless Chromium', { timeout: 420_000 }, () => {
       viewer.invalidate();
     });
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-    const shot = await page.screenshot();
-    mkdirSync(shotDir, { recursive: true });
-    writeFileSync(join(shotDir, 'door.png'), shot);
-    const free = await page.evaluate(() => {
-      const panel = document.querySelector('.panel').getBoundingClientRect();
-      const bar = document.querySelector('.playbar').getBoundingClientRect();
-      return { x: panel.right + 8, y: 8, width: window.innerWidth - panel.right - 16, height: bar.top - 16 };
-    });
-    const stats = pngStats(shot, free);
-    assert.ok(stats.stddev > 8 && stats.colours > 50, `canvas looks blank: ${JSON.stringify(stats)}`);
+    await screenshotCanvas('door.png');
     await page.locator('#play-button').click();
     assert.equal(await waitForStatus('playing', 5_000), 'playing');
     await page.waitForFunction((start) => window.modus.frame?.frame !== start, f, { timeout: 20_000 });
