@@ -73,7 +73,7 @@ TEST_CASE("door among obstacles (paper Figure 6): solved on at least 95 % of 20 
   solve_over_seeds("door_obstacles");
 }
 
-TEST_CASE("door: closed, it is a wall; locomotion alone cannot pass it") {
+TEST_CASE("door: closed, it is a wall: locomotion alone cannot pass it") {
   PlanningSession& s = test::default_session();
   Scene scene = test::load_scene("door");
   s.set_scene(scene);
