@@ -33,6 +33,13 @@ int main(int argc, char** argv) {
     session.set_task(modus::parse_task_json(text, path, session.skill_names()));
     std::vector<double> times, search, expansions;
     int solved = 0;
+    {  // one untimed plan first, as bench/run.mjs does for WebAssembly (caches warm alike)
+      modus::PlanRequest r;
+      r.goal_x = session.scene().goal_x;
+      r.goal_z = session.scene().goal_z;
+      r.seed = static_cast<uint64_t>(runs + 1);
+      session.plan(r);
+    }
     for (int seed = 1; seed <= runs; ++seed) {
       modus::PlanRequest r;
       r.goal_x = session.scene().goal_x;

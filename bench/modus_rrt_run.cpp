@@ -17,7 +17,7 @@ RrtRun run_modus_rrt(const modus::TimedRrtProblem& problem, uint64_t seed, doubl
   const Clock::time_point deadline =
       t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget_s));
   modus::TimedRrtProblem p = problem;
-  p.valid = [&problem, &run, deadline](const Eigen::VectorXd& c, int frame) {
+  p.valid = [&problem, &run, deadline](const modus::RrtConfig& c, int frame) {
     if (Clock::now() > deadline) throw BudgetSpent{};
     run.checks++;
     return problem.valid(c, frame);

@@ -36,7 +36,7 @@ class FrameChecker {
   int dims() const { return static_cast<int>(dims_); }
   // The frame (fractional) of a state's time coordinate.
   double frame_of(const double* v) const { return v[dims_] / time_scale_; }
-  bool valid(const Eigen::VectorXd& c, int frame) {
+  bool valid(const modus::RrtConfig& c, int frame) {
     checks_++;
     return p_.valid(c, frame);
   }
@@ -47,7 +47,7 @@ class FrameChecker {
     if (hit != memo_.end()) return hit->second;
     const int frame = static_cast<int>(std::lround(frame_of(v)));
     const bool ok =
-        frame >= p_.start_frame && frame <= p_.goal_frame && valid(Eigen::Map<const Eigen::VectorXd>(v, dims_), frame);
+        frame >= p_.start_frame && frame <= p_.goal_frame && valid(Eigen::Map<const modus::RrtConfig>(v, dims_), frame);
     memo_.emplace(key, ok);
     return ok;
   }
@@ -108,7 +108,7 @@ class TimedMotionValidator : public ob::MotionValidator {
     const int n = f_.dims();
     const double ta = f_.frame_of(a), tb = f_.frame_of(b);
     if (!(tb > ta)) return false;  // time only moves forward
-    const Eigen::Map<const Eigen::VectorXd> ca(a, n), cb(b, n);
+    const Eigen::Map<const modus::RrtConfig> ca(a, n), cb(b, n);
     if ((cb - ca).cwiseAbs().maxCoeff() > f_.problem().max_step * (tb - ta) + 1e-12) return false;
     if (!f_.state_valid(b)) return false;
     // The whole frames strictly between, in the order of OMPL's DiscreteMotionValidator:
@@ -141,8 +141,8 @@ class SeededSampler : public ob::RealVectorStateSampler {
 
 // Waypoints (configuration, time), times increasing from start_frame to goal_frame, to one
 // configuration per whole frame by linear interpolation.
-std::vector<Eigen::VectorXd> per_frame(const og::PathGeometric& path, const FrameChecker& f, int t0, int t1) {
-  std::vector<Eigen::VectorXd> out;
+std::vector<modus::RrtConfig> per_frame(const og::PathGeometric& path, const FrameChecker& f, int t0, int t1) {
+  std::vector<modus::RrtConfig> out;
   const int dims = f.dims();
   const std::size_t n = path.getStateCount();
   std::size_t i = 0;
@@ -152,7 +152,7 @@ std::vector<Eigen::VectorXd> per_frame(const og::PathGeometric& path, const Fram
     const double* b = values(path.getState(std::min(i + 1, n - 1)));
     const double ta = f.frame_of(a), span = f.frame_of(b) - ta;
     const double u = span > 0.0 ? std::clamp((frame - ta) / span, 0.0, 1.0) : 0.0;
-    const Eigen::Map<const Eigen::VectorXd> ca(a, dims), cb(b, dims);
+    const Eigen::Map<const modus::RrtConfig> ca(a, dims), cb(b, dims);
     out.push_back(ca + u * (cb - ca));
   }
   return out;

@@ -79,7 +79,7 @@ bool direct_free(const modus::TimedRrtProblem& p) {
 modus::Box box_across(const modus::ManipulationBody& body, const modus::Motion& base, modus::Side side,
                       const modus::TimedRrtProblem& p, modus::Random& rng) {
   const int n = p.goal_frame - p.start_frame;
-  const std::vector<Eigen::VectorXd> path = modus::eased_path(p.start, p.goal, n);
+  const std::vector<modus::RrtConfig> path = modus::eased_path(p.start, p.goal, n);
   const int k = std::clamp(static_cast<int>(std::lround(uniform(rng, 0.3, 0.7) * n)), 1, n - 1);
   std::vector<modus::Quat> pose(base.pose(k), base.pose(k) + base.joint_count);
   body.apply_arm_offsets(side, path[k], base.pose(k), pose.data());

@@ -2,7 +2,7 @@
 
 namespace modus_bench {
 
-bool path_solves(const modus::TimedRrtProblem& p, const std::vector<Eigen::VectorXd>& path) {
+bool path_solves(const modus::TimedRrtProblem& p, const std::vector<modus::RrtConfig>& path) {
   if (static_cast<int>(path.size()) != p.goal_frame - p.start_frame + 1) return false;
   if ((path.front() - p.start).cwiseAbs().maxCoeff() > 1e-9 || (path.back() - p.goal).cwiseAbs().maxCoeff() > 1e-9)
     return false;
@@ -13,7 +13,7 @@ bool path_solves(const modus::TimedRrtProblem& p, const std::vector<Eigen::Vecto
   return true;
 }
 
-double path_length(const std::vector<Eigen::VectorXd>& path) {
+double path_length(const std::vector<modus::RrtConfig>& path) {
   double length = 0.0;
   for (size_t k = 1; k < path.size(); ++k) length += (path[k] - path[k - 1]).norm();
   return length;

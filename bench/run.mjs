@@ -35,6 +35,9 @@ for (const name of ['corridor', 'obstacles', 'narrow', 'door', 'door_obstacles']
   const text = readFileSync(path.join(root, 'assets/scenes', `${name}.json`), 'utf8');
   planner.setScene(text);
   const [gx, gz] = JSON.parse(text).goal.position;
+  // One untimed plan first: V8 compiles WebAssembly in tiers, and the first calls of the
+  // planning code would run in the baseline tier (native code is compiled ahead of time).
+  planner.plan(gx, gz, runs + 1, 60);
   const times = [];
   const search = [];
   let solved = 0;

@@ -139,7 +139,8 @@ ArmIkResult solve_arm_ik_search(const Skeleton& s, const ArmChain& arm, const Ve
                                 const Vec3& target, const Quat& hand_orientation,
                                 const std::function<bool(const Quat*)>& collides, double step, double center,
                                 double range) {
-  std::vector<Quat> trial(pose, pose + s.size());
+  thread_local std::vector<Quat> trial;  // no allocation per call: this runs per frame in the skills
+  trial.assign(pose, pose + s.size());
   Vec3 S;
   Quat parent;
   shoulder_frame(s, arm, root_position, pose, S, parent);

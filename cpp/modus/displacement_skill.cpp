@@ -54,6 +54,8 @@ int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool m
     }
   }
   std::vector<Quat> pose(s.size());
+  // The world as it stands, the held door's leaf moved to each angle tried.
+  std::vector<Box> obstacles = c.worlds.obstacles(node.world);
   for (int f = 1; f <= n; ++f) {
     const Vec3& root = base.root_positions[f];
     bool held = false;
@@ -64,8 +66,8 @@ int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool m
     for (const double turn : {max_turn, 0.5 * max_turn, 0.25 * max_turn, 0.0, -1.0}) {
       if (turn < 0.0 && !stretched) break;
       const double a = turn < 0.0 ? stretched_angle : std::min(angle + turn, door.max_angle);
-      const std::vector<Box> obstacles = c.obstacles_with(node.world, grasp.door, a);
-      const Box& leaf = obstacles[c.scene.boxes.size() + grasp.door];
+      Box& leaf = obstacles[c.scene.boxes.size() + grasp.door];
+      leaf = door.leaf_box(a);
       pose.assign(base.pose(f), base.pose(f) + s.size());
       Vec3 next_axis = axis;
       const double next_torso = c.torso_turn(root, pose.data(), leaf, torso, next_axis);

@@ -101,15 +101,15 @@ Vec3 ManipulationBody::grip_point(const Vec3& root, const Quat* pose, Side side)
   return p + w * grip_in_hand(side);
 }
 
-Eigen::VectorXd ManipulationBody::arm_offsets(Side side, const Quat* base, const Quat* layered) const {
+RrtConfig ManipulationBody::arm_offsets(Side side, const Quat* base, const Quat* layered) const {
   const ArmChain& a = arm(side);
-  Eigen::VectorXd c(9);
+  RrtConfig c(9);
   const int joints[3] = {a.shoulder, a.elbow, a.wrist};
   for (int k = 0; k < 3; ++k) c.segment<3>(3 * k) = rotation_vector(base[joints[k]].inverse() * layered[joints[k]]);
   return c;
 }
 
-void ManipulationBody::apply_arm_offsets(Side side, const Eigen::VectorXd& c, const Quat* base, Quat* out) const {
+void ManipulationBody::apply_arm_offsets(Side side, const RrtConfig& c, const Quat* base, Quat* out) const {
   const ArmChain& a = arm(side);
   const int joints[3] = {a.shoulder, a.elbow, a.wrist};
   for (int k = 0; k < 3; ++k)

@@ -13,6 +13,7 @@
 #include "modus/motion_graph.hpp"
 #include "modus/plan_types.hpp"
 #include "modus/self_collision.hpp"
+#include "modus/timed_rrt.hpp"
 
 namespace modus {
 
@@ -41,8 +42,8 @@ class ManipulationBody {
 
   // The arm layer as nine numbers: rotation vectors of the shoulder, elbow and wrist
   // relative to the base posture's own.
-  Eigen::VectorXd arm_offsets(Side side, const Quat* base_pose, const Quat* layered_pose) const;
-  void apply_arm_offsets(Side side, const Eigen::VectorXd& offsets, const Quat* base_pose,
+  RrtConfig arm_offsets(Side side, const Quat* base_pose, const Quat* layered_pose) const;
+  void apply_arm_offsets(Side side, const RrtConfig& offsets, const Quat* base_pose,
                          Quat* out_pose) const;  // base_pose and out_pose may be the same
   // Turns the spine by `angle` about a world axis, spread evenly over its joints.
   void turn_spine(const Vec3& root, Quat* pose, const Vec3& axis, double angle) const;

@@ -4,12 +4,6 @@
 
 namespace modus {
 
-std::vector<Box> ManipulationContext::obstacles_with(int world, int door, double angle) {
-  std::vector<Box> b = worlds.obstacles(world);
-  b[scene.boxes.size() + door] = scene.doors[door].leaf_box(angle);
-  return b;
-}
-
 GripTarget ManipulationContext::grip(int door, double angle, const Quat& hand_in_leaf, Side side) const {
   const Door& d = scene.doors[door];
   GripTarget g;

@@ -60,8 +60,6 @@ class ManipulationContext {
     return o;
   }
   void set_fps(double fps) { fps_ = fps; }
-  // The obstacles of a world state with one door's leaf put at another angle.
-  std::vector<Box> obstacles_with(int world, int door, double angle);
   // The grip on a door's handle at an angle, for a hand orientation given relative to the leaf.
   GripTarget grip(int door, double angle, const Quat& hand_in_leaf, Side side) const;
   // Where the torso avoidance turns the spine: about the axis that moves the chest away from

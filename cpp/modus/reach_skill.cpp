@@ -44,7 +44,7 @@ bool make_reach_problem(ManipulationContext& ctx, const Motion& base, const std:
   layered[arm.elbow] = out.ik.elbow_local;
   layered[arm.wrist] = out.ik.wrist_local;
   TimedRrtProblem& p = out.rrt;
-  p.start = Eigen::VectorXd::Zero(9);
+  p.start = RrtConfig::Zero(9);
   p.goal = body.arm_offsets(side, base.pose(n), layered.data());
   p.start_frame = 0;
   p.goal_frame = n;
@@ -54,7 +54,7 @@ bool make_reach_problem(ManipulationContext& ctx, const Motion& base, const std:
   // A state: the arm offset from the base's own posture at that frame, free of the world.
   const Motion* m = &base;
   const ManipulationBody* b = &body;
-  p.valid = [m, b, obstacles, margin, side](const Eigen::VectorXd& c, int f) {
+  p.valid = [m, b, obstacles, margin, side](const RrtConfig& c, int f) {
     thread_local std::vector<Quat> pose;
     pose.assign(m->pose(f), m->pose(f) + m->joint_count);
     b->apply_arm_offsets(side, c, m->pose(f), pose.data());
@@ -147,7 +147,7 @@ void ReachSkill::superimpose(const PlanStep& step, LayeredMotion& lm, int first,
   const GripTarget g = c.grip(rec.door, rec.angle, rec.hand_in_leaf, rec.side);
   const ArmIkResult ik = solve_arm_ik_search(s, arm, m.root_positions[last], m.pose(last), g.wrist, g.hand, {},
                                              deg_to_rad(2.0), rec.swivel, deg_to_rad(20.0));
-  Eigen::VectorXd fix = Eigen::VectorXd::Zero(9);
+  RrtConfig fix = RrtConfig::Zero(9);
   if (ik.status == IkStatus::Ok || ik.status == IkStatus::JointLimit) {
     std::vector<Quat> layered(m.pose(last), m.pose(last) + s.size());
     layered[arm.shoulder] = ik.shoulder_local;
@@ -159,7 +159,7 @@ void ReachSkill::superimpose(const PlanStep& step, LayeredMotion& lm, int first,
   for (int k = 1; k <= n; ++k) {
     const int f = first + k - 1;
     const double u = std::clamp(static_cast<double>(k - (n - blend)) / blend, 0.0, 1.0);
-    const Eigen::VectorXd offsets = rec.path[k] + (u * u * (3.0 - 2.0 * u)) * fix;
+    const RrtConfig offsets = rec.path[k] + (u * u * (3.0 - 2.0 * u)) * fix;
     std::vector<Quat> own(m.pose(f), m.pose(f) + s.size());
     body.apply_arm_offsets(rec.side, offsets, own.data(), m.pose(f));
   }

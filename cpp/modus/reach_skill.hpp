@@ -20,7 +20,7 @@ struct ReachRecord {
   double angle;   // the door's angle
   double swivel;  // of the IK solution on the last frame
   Quat hand_in_leaf;
-  std::vector<Eigen::VectorXd> path;  // arm offsets, frames 0..n of the base
+  std::vector<RrtConfig> path;  // arm offsets, frames 0..n of the base
   bool direct;
 };
 

@@ -43,7 +43,7 @@ void ReleaseSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
     const int n = base.frames() - 1;
     TimedRrtProblem p;
     p.start = body.arm_offsets(grasp.side, base.pose(0), grasp.layer_end.data());
-    p.goal = Eigen::VectorXd::Zero(9);
+    p.goal = RrtConfig::Zero(9);
     p.start_frame = 0;
     p.goal_frame = n;
     p.lower = p.start.cwiseMin(p.goal).array() - 0.8;
@@ -52,7 +52,7 @@ void ReleaseSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
     const Side side = grasp.side;
     const double torso = grasp.torso_angle;
     const Vec3 axis = grasp.torso_axis;
-    p.valid = [&, n](const Eigen::VectorXd& offsets, int f) {
+    p.valid = [&, n](const RrtConfig& offsets, int f) {
       thread_local std::vector<Quat> pose;
       pose.assign(base.pose(f), base.pose(f) + base.joint_count);
       body.turn_spine(base.root_positions[f], pose.data(), axis, torso * release_torso_share(f, n));
@@ -77,7 +77,7 @@ void ReleaseSkill::superimpose(const PlanStep& step, LayeredMotion& lm, int firs
   const int n = last - first + 1;
   // The hold as synthesised (the frame before, with its layers) may differ a little from the
   // plan: the difference eases out with the arm's motion.
-  Eigen::VectorXd fix = Eigen::VectorXd::Zero(9);
+  RrtConfig fix = RrtConfig::Zero(9);
   if (first > 0) {
     std::vector<Quat> own(lm.base.pose(first - 1), lm.base.pose(first - 1) + m.joint_count);
     body.turn_spine(m.root_positions[first - 1], own.data(), rec.torso_axis, rec.torso);

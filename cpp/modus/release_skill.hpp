@@ -17,8 +17,8 @@ namespace modus {
 struct ReleaseRecord {
   Side side;
   int door;
-  std::vector<Eigen::VectorXd> path;  // arm offsets, frames 0..n of the base
-  double torso;                       // the spine's turn at frame 0, eased out to 0
+  std::vector<RrtConfig> path;  // arm offsets, frames 0..n of the base
+  double torso;                 // the spine's turn at frame 0, eased out to 0
   Vec3 torso_axis;
 };
 

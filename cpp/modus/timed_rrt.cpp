@@ -8,7 +8,7 @@ namespace modus {
 namespace {
 
 struct Node {
-  Eigen::VectorXd c;
+  RrtConfig c;
   int t;
   int parent;
 };
@@ -21,19 +21,19 @@ struct Tree {
   bool toward(int t, int ts) const { return forward ? ts > t : ts < t; }
 };
 
-double inf_norm(const Eigen::VectorXd& v) { return v.cwiseAbs().maxCoeff(); }
+double inf_norm(const RrtConfig& v) { return v.cwiseAbs().maxCoeff(); }
 
 class Search {
  public:
   Search(const TimedRrtProblem& p, TimedRrtResult& r) : p_(p), r_(r) {}
 
-  bool valid(const Eigen::VectorXd& c, int t) {
+  bool valid(const RrtConfig& c, int t) {
     r_.checks++;
     return p_.valid(c, t);
   }
   // The straight edge between (a, ta) and (b, tb), every frame strictly after ta up to tb
   // (either order of times); its endpoints' speeds are checked by the caller.
-  bool edge_free(const Eigen::VectorXd& a, int ta, const Eigen::VectorXd& b, int tb) {
+  bool edge_free(const RrtConfig& a, int ta, const RrtConfig& b, int tb) {
     const int n = std::abs(tb - ta);
     const int dir = tb > ta ? 1 : -1;
     for (int k = 1; k <= n; ++k) {
@@ -42,11 +42,11 @@ class Search {
     }
     return true;
   }
-  bool speed_ok(const Eigen::VectorXd& a, int ta, const Eigen::VectorXd& b, int tb) const {
+  bool speed_ok(const RrtConfig& a, int ta, const RrtConfig& b, int tb) const {
     return ta != tb && inf_norm(b - a) <= p_.max_step * std::abs(tb - ta) + 1e-12;
   }
   // Nearest node able to reach the state (c, t) in its time direction, or -1.
-  int nearest(const Tree& tree, const Eigen::VectorXd& c, int t, bool feasible_only) const {
+  int nearest(const Tree& tree, const RrtConfig& c, int t, bool feasible_only) const {
     int best = -1;
     double best_d = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < tree.nodes.size(); ++i) {
@@ -60,17 +60,17 @@ class Search {
     return best;
   }
   // One step from the tree's nearest node toward the sample; the new node's index or -1.
-  int extend(Tree& tree, const Eigen::VectorXd& c, int t, int max_frames) {
+  int extend(Tree& tree, const RrtConfig& c, int t, int max_frames) {
     const int i = nearest(tree, c, t, false);
     if (i < 0) return -1;
     const Node from = tree.nodes[i];
     const int dt = std::min(std::abs(t - from.t), max_frames);
     const int nt = from.t + (tree.forward ? dt : -dt);
-    Eigen::VectorXd delta = c - from.c;
+    RrtConfig delta = c - from.c;
     const double reach = p_.max_step * dt;
     const double len = inf_norm(delta);
     if (len > reach) delta *= reach / len;
-    const Eigen::VectorXd nc = from.c + delta;
+    const RrtConfig nc = from.c + delta;
     if (!edge_free(from.c, from.t, nc, nt)) return -1;
     tree.nodes.push_back({nc, nt, i});
     return static_cast<int>(tree.nodes.size()) - 1;
@@ -82,8 +82,8 @@ class Search {
 };
 
 // Linear interpolation of waypoints (times increasing) at every frame.
-std::vector<Eigen::VectorXd> per_frame(const std::vector<Node>& way) {
-  std::vector<Eigen::VectorXd> out;
+std::vector<RrtConfig> per_frame(const std::vector<Node>& way) {
+  std::vector<RrtConfig> out;
   out.push_back(way.front().c);
   for (size_t i = 1; i < way.size(); ++i) {
     const int n = way[i].t - way[i - 1].t;
@@ -94,8 +94,8 @@ std::vector<Eigen::VectorXd> per_frame(const std::vector<Node>& way) {
 
 }  // namespace
 
-std::vector<Eigen::VectorXd> eased_path(const Eigen::VectorXd& start, const Eigen::VectorXd& goal, int frames) {
-  std::vector<Eigen::VectorXd> out;
+std::vector<RrtConfig> eased_path(const RrtConfig& start, const RrtConfig& goal, int frames) {
+  std::vector<RrtConfig> out;
   for (int k = 0; k <= frames; ++k) {
     const double u = frames > 0 ? static_cast<double>(k) / frames : 1.0;
     out.push_back(start + (u * u * (3.0 - 2.0 * u)) * (goal - start));
@@ -103,7 +103,7 @@ std::vector<Eigen::VectorXd> eased_path(const Eigen::VectorXd& start, const Eige
   return out;
 }
 
-double max_path_step(const std::vector<Eigen::VectorXd>& path) {
+double max_path_step(const std::vector<RrtConfig>& path) {
   double m = 0.0;
   for (size_t i = 1; i < path.size(); ++i) m = std::max(m, inf_norm(path[i] - path[i - 1]));
   return m;
@@ -116,7 +116,7 @@ TimedRrtResult plan_timed_rrt(const TimedRrtProblem& p, Random& rng, const Timed
   if (t1 <= t0 || !search.speed_ok(p.start, t0, p.goal, t1)) return r;  // the arm cannot get there in time
   if (!search.valid(p.start, t0) || !search.valid(p.goal, t1)) return r;
   if (o.try_direct) {
-    std::vector<Eigen::VectorXd> path = eased_path(p.start, p.goal, t1 - t0);
+    std::vector<RrtConfig> path = eased_path(p.start, p.goal, t1 - t0);
     bool free = max_path_step(path) <= p.max_step + 1e-12;
     for (int k = 1; free && k < t1 - t0; ++k) free = search.valid(path[k], t0 + k);
     if (free) {
@@ -130,7 +130,7 @@ TimedRrtResult plan_timed_rrt(const TimedRrtProblem& p, Random& rng, const Timed
   const int dims = static_cast<int>(p.start.size());
   int join_a = -1, join_b = -1;
   for (r.iterations = 1; r.iterations <= o.max_iterations && join_a < 0; ++r.iterations) {
-    Eigen::VectorXd c(dims);
+    RrtConfig c(dims);
     const bool to_goal = rng.uniform() < o.goal_bias;
     for (int d = 0; d < dims; ++d) c[d] = p.lower[d] + rng.uniform() * (p.upper[d] - p.lower[d]);
     int t = t0 + 1 + rng.below(std::max(1, t1 - t0 - 1));

@@ -13,12 +13,16 @@
 
 namespace modus {
 
+// A configuration: up to 16 numbers kept inline (no heap allocation, which costs most in
+// WebAssembly), of any size up to that.
+using RrtConfig = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 16, 1>;
+
 struct TimedRrtProblem {
-  Eigen::VectorXd start, goal;
+  RrtConfig start, goal;
   int start_frame = 0, goal_frame = 0;
-  Eigen::VectorXd lower, upper;  // where to sample
-  double max_step = 0.05;        // largest change of any coordinate per frame
-  std::function<bool(const Eigen::VectorXd& config, int frame)> valid;
+  RrtConfig lower, upper;  // where to sample
+  double max_step = 0.05;  // largest change of any coordinate per frame
+  std::function<bool(const RrtConfig& config, int frame)> valid;
 };
 
 struct TimedRrtOptions {
@@ -31,8 +35,8 @@ struct TimedRrtOptions {
 
 struct TimedRrtResult {
   bool success = false;
-  bool direct = false;                // the eased straight path was free
-  std::vector<Eigen::VectorXd> path;  // one configuration per frame, start_frame..goal_frame
+  bool direct = false;          // the eased straight path was free
+  std::vector<RrtConfig> path;  // one configuration per frame, start_frame..goal_frame
   int iterations = 0;
   int tree_nodes = 0;
   long checks = 0;  // calls of `valid`
@@ -41,9 +45,9 @@ struct TimedRrtResult {
 TimedRrtResult plan_timed_rrt(const TimedRrtProblem& problem, Random& rng, const TimedRrtOptions& options = {});
 
 // The eased straight path: start + (goal - start) * smoothstep, one configuration per frame.
-std::vector<Eigen::VectorXd> eased_path(const Eigen::VectorXd& start, const Eigen::VectorXd& goal, int frames);
+std::vector<RrtConfig> eased_path(const RrtConfig& start, const RrtConfig& goal, int frames);
 
 // Largest per-frame change of any coordinate along a per-frame path.
-double max_path_step(const std::vector<Eigen::VectorXd>& path);
+double max_path_step(const std::vector<RrtConfig>& path);
 
 }  // namespace modus

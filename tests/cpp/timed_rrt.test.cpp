@@ -18,7 +18,7 @@ TimedRrtProblem moving_gap_problem() {
   p.lower = Eigen::Vector2d(-0.5, -1.0);
   p.upper = Eigen::Vector2d(1.5, 1.0);
   p.max_step = 0.06;
-  p.valid = [](const Eigen::VectorXd& c, int f) {
+  p.valid = [](const RrtConfig& c, int f) {
     const double gap = -0.2 + 0.8 * f / 60.0;
     return !(std::abs(c[0] - 0.5) < 0.05 && std::abs(c[1] - gap) > 0.12);
   };
@@ -37,7 +37,7 @@ void check_path(const TimedRrtProblem& p, const TimedRrtResult& r) {
 
 TEST_CASE("timed RRT: the eased straight path when it is free") {
   TimedRrtProblem p = moving_gap_problem();
-  p.valid = [](const Eigen::VectorXd&, int) { return true; };
+  p.valid = [](const RrtConfig&, int) { return true; };
   Random rng(1);
   const TimedRrtResult r = plan_timed_rrt(p, rng);
   REQUIRE(r.success);
@@ -66,6 +66,6 @@ TEST_CASE("timed RRT: no path when the speed limit cannot cover the way, or an e
   Random rng(1);
   CHECK_FALSE(plan_timed_rrt(p, rng).success);
   p = moving_gap_problem();
-  p.valid = [](const Eigen::VectorXd& c, int) { return c[0] < 0.9; };  // the goal itself is blocked
+  p.valid = [](const RrtConfig& c, int) { return c[0] < 0.9; };  // the goal itself is blocked
   CHECK_FALSE(plan_timed_rrt(p, rng).success);
 }
