@@ -160,8 +160,14 @@ struct MultimodalSearch::State {
   }
   // The walking distance with the leaves a world state leaves settled, shared by the states
   // whose leaves stand alike (to a tenth of a degree).
+  // Looked up once per world state: h is asked for every child.
   const FloorDistance& floor_of(int world) const {
     if (world == 0 || !worlds) return floor;
+    if (static_cast<int>(floor_by_world.size()) <= world) floor_by_world.resize(world + 1, nullptr);
+    if (!floor_by_world[world]) floor_by_world[world] = &make_floor_of(world);
+    return *floor_by_world[world];
+  }
+  const FloorDistance& make_floor_of(int world) const {
     const std::vector<Box> leaves = worlds->settled_leaves(world);
     if (leaves.empty()) return floor;
     uint64_t key = 1469598103934665603ULL;
@@ -202,6 +208,7 @@ struct MultimodalSearch::State {
   std::unordered_set<uint64_t> closed;
   std::unordered_map<uint64_t, int> per_cell;
   mutable std::unordered_map<uint64_t, std::unique_ptr<FloorDistance>> floors;
+  mutable std::vector<const FloorDistance*> floor_by_world;  // into floors, or &floor
   std::vector<Expansion> children;
   bool any_child = false, done = false, cancel_requested = false;
   double last_progress = 0.0;
