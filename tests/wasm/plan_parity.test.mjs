@@ -40,40 +40,39 @@ test('graph summary matches native', async () => {
     assert.deepEqual(graph[key], nativeGraph[key], key);
 });
 
+// Plans the scene in WebAssembly and natively for each seed, requires both to succeed with the
+// same summary, then runs `check` on the WebAssembly plan.
+function matchNative(planner, scene, seeds, timeLimit, check) {
+  const file = path.join(root, 'assets/scenes', `${scene}.json`);
+  const sceneJson = readFileSync(file, 'utf8');
+  assert.equal(planner.setScene(sceneJson), '');
+  const goal = JSON.parse(sceneJson).goal.position;
+  for (const seed of seeds) {
+    const wasm = JSON.parse(planner.plan(goal[0], goal[1], seed, timeLimit));
+    const nat = JSON.parse(execFileSync(native, ['plan', file, '--json', '--seed', String(seed), '--time-limit', String(timeLimit)], { encoding: 'utf8' }));
+    assert.equal(wasm.success, true, `${scene} seed ${seed}: ${wasm.reason}`);
+    assert.deepEqual(comparable(wasm), comparable(nat), `${scene} seed ${seed}`);
+    check(wasm);
+  }
+}
+
 test('plans match native for both shipped scenes and several seeds', async () => {
   const { planner } = await loadPlanner();
-  for (const scene of ['corridor', 'obstacles']) {
-    const file = path.join(root, 'assets/scenes', `${scene}.json`);
-    const sceneJson = readFileSync(file, 'utf8');
-    assert.equal(planner.setScene(sceneJson), '');
-    const goal = JSON.parse(sceneJson).goal.position;
-    for (let seed = 1; seed <= 12; seed++) {
-      const wasm = JSON.parse(planner.plan(goal[0], goal[1], seed, 30));
-      const nat = JSON.parse(execFileSync(native, ['plan', file, '--json', '--seed', String(seed), '--time-limit', '30'], { encoding: 'utf8' }));
-      assert.equal(wasm.success, true, `${scene} seed ${seed}: ${wasm.reason}`);
-      assert.deepEqual(comparable(wasm), comparable(nat), `${scene} seed ${seed}`);
+  const seeds = Array.from({ length: 12 }, (_, i) => i + 1);
+  for (const scene of ['corridor', 'obstacles'])
+    matchNative(planner, scene, seeds, 30, () => {
       // The motion handed to the page has the announced shape.
       assert.equal(planner.motionView().length, planner.motionFrames() * planner.motionStride());
       assert.equal(planner.pathView().length, planner.motionFrames() * 2);
-    }
-  }
+    });
 });
 
-test('door plans match native: the same plan, the same door track', async () => {
+test('door plans match native: the same plan, the same door figures', async () => {
   const { planner } = await loadPlanner();
-  for (const scene of ['door', 'door_obstacles']) {
-    const file = path.join(root, 'assets/scenes', `${scene}.json`);
-    const sceneJson = readFileSync(file, 'utf8');
-    assert.equal(planner.setScene(sceneJson), '');
-    const goal = JSON.parse(sceneJson).goal.position;
-    for (const seed of [1, 6, 7]) {
-      const wasm = JSON.parse(planner.plan(goal[0], goal[1], seed, 60));
-      const nat = JSON.parse(execFileSync(native, ['plan', file, '--json', '--seed', String(seed), '--time-limit', '60'], { encoding: 'utf8' }));
-      assert.equal(wasm.success, true, `${scene} seed ${seed}: ${wasm.reason}`);
-      assert.deepEqual(comparable(wasm), comparable(nat), `${scene} seed ${seed}`);
+  for (const scene of ['door', 'door_obstacles'])
+    matchNative(planner, scene, [1, 6, 7], 60, (wasm) => {
       assert.deepEqual(wasm.modes, ['locomotion', 'reach', 'open', 'release', 'through']);
-    }
-  }
+    });
 });
 
 test('bad input is reported, not thrown, and the module keeps working', async () => {
