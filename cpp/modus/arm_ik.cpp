@@ -87,6 +87,12 @@ void shoulder_frame(const Skeleton& s, const ArmChain& arm, const Vec3& root_pos
   parent = own * pose[arm.shoulder].inverse();
 }
 
+void set_arm_pose(const ArmChain& arm, const ArmIkResult& ik, Quat* pose) {
+  pose[arm.shoulder] = ik.shoulder_local;
+  pose[arm.elbow] = ik.elbow_local;
+  pose[arm.wrist] = ik.wrist_local;
+}
+
 ArmIkResult solve_arm_ik(const Skeleton& s, const ArmChain& arm, const Vec3& root_position, const Quat* pose,
                          const Vec3& target, const Quat& hand_orientation, double swivel) {
   Vec3 S;
@@ -156,9 +162,7 @@ ArmIkResult solve_arm_ik_search(const Skeleton& s, const ArmChain& arm, const Ve
       saw_limit = true;
       continue;
     }
-    trial[arm.shoulder] = r.shoulder_local;
-    trial[arm.elbow] = r.elbow_local;
-    trial[arm.wrist] = r.wrist_local;
+    set_arm_pose(arm, r, trial.data());
     if (collides && collides(trial.data())) {
       saw_collision = true;
       continue;

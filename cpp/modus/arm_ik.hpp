@@ -41,6 +41,9 @@ struct ArmIkResult {
 ArmIkResult solve_arm_ik(const Skeleton& skeleton, const ArmChain& arm, const Vec3& root_position, const Quat* pose,
                          const Vec3& hand_position, const Quat& hand_orientation, double swivel);
 
+// Puts an IK solution's three joint rotations into a posture's local rotations.
+void set_arm_pose(const ArmChain& arm, const ArmIkResult& ik, Quat* pose);
+
 // The same with the shoulder's world position and its parent's world rotation given.
 ArmIkResult solve_arm_ik_at(const ArmChain& arm, const Vec3& shoulder_position, const Quat& shoulder_parent,
                             const Vec3& hand_position, const Quat& hand_orientation, double swivel);

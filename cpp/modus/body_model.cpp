@@ -1,32 +1,19 @@
 #include "modus/body_model.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <string>
 
 namespace modus {
 namespace {
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-bool contains_any(const std::string& s, std::initializer_list<const char*> words) {
-  for (const char* w : words)
-    if (s.find(w) != std::string::npos) return true;
-  return false;
-}
-
 // Radius of a bone's capsule from what the bone is and how long it is.
 double bone_radius(const std::string& parent_name, double length) {
-  const std::string n = lower(parent_name);
-  if (contains_any(n, {"finger", "thumb", "index", "middle", "ring", "pinky"})) return 0.0;
-  if (contains_any(n, {"head"})) return 0.1;
-  if (contains_any(n, {"spine", "back", "chest", "hips", "pelvis", "torso", "abdomen"})) return 0.12;
-  if (contains_any(n, {"neck"})) return 0.06;
-  if (contains_any(n, {"upleg", "thigh", "upperleg"})) return std::clamp(0.18 * length, 0.05, 0.09);
-  if (contains_any(n, {"hand", "wrist"})) return 0.04;
+  if (name_has(parent_name, {"finger", "thumb", "index", "middle", "ring", "pinky"})) return 0.0;
+  if (name_has(parent_name, {"head"})) return 0.1;
+  if (name_has(parent_name, {"spine", "back", "chest", "hips", "pelvis", "torso", "abdomen"})) return 0.12;
+  if (name_has(parent_name, {"neck"})) return 0.06;
+  if (name_has(parent_name, {"upleg", "thigh", "upperleg"})) return std::clamp(0.18 * length, 0.05, 0.09);
+  if (name_has(parent_name, {"hand", "wrist"})) return 0.04;
   return std::clamp(0.15 * length, 0.03, 0.06);
 }
 
@@ -43,8 +30,7 @@ BodyModel make_body_model(const Skeleton& s) {
   }
   // The head has no child joint: its end site gives the top of the skull.
   for (int j = 0; j < s.size(); ++j)
-    if (s.joints[j].has_end_site && lower(s.joints[j].name).find("head") != std::string::npos)
-      body.capsules.push_back({j, j, 0.1, true});
+    if (s.joints[j].has_end_site && name_has(s.joints[j].name, {"head"})) body.capsules.push_back({j, j, 0.1, true});
   return body;
 }
 

@@ -2,19 +2,8 @@
 
 #include <algorithm>
 
-#include "modus/locomotion_skill.hpp"
-
 namespace modus {
-namespace {
-
-// Puts the posture's arm on the IK solution.
-void set_arm(const ArmChain& arm, const ArmIkResult& ik, Quat* pose) {
-  pose[arm.shoulder] = ik.shoulder_local;
-  pose[arm.elbow] = ik.elbow_local;
-  pose[arm.wrist] = ik.wrist_local;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 bool DisplacementSkill::can_activate(const SearchNode& node) const {
   const WorldState& w = ctx_->worlds[node.world];
@@ -82,7 +71,7 @@ int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool m
           [&](const Quat* p) { return body.collides(root, p, obstacles, c.params.arm_margin_m, grasp.side); },
           deg_to_rad(5.0), swivel, deg_to_rad(60.0));
       if (ik.status != IkStatus::Ok) continue;
-      set_arm(arm, ik, pose.data());
+      set_arm_pose(arm, ik, pose.data());
       if (turn > 0.0 && !stretched && ik.extension > 0.93) {
         stretched = true;
         stretched_angle = a;
@@ -111,37 +100,16 @@ void DisplacementSkill::expand(const SearchNode& node, std::vector<Expansion>& o
   const int door = world.grasp.door;
   const double start_angle = world.door_angles[door];
   const double min_opening = deg_to_rad(c.params.min_opening_deg);
-  // Bases: standing still, then every out-edge of the node in its original form.
-  std::vector<Expansion> options;
-  std::vector<Motion> bases;
-  {
-    Expansion hold;
-    hold.graph_node = node.graph_node;
-    hold.pose = node.pose;
-    hold.step.origin = node.pose;
-    hold.step.frames = c.params.open_hold_frames;
-    options.push_back(hold);
-    bases.push_back(c.body.hold_base(node.graph_node, node.pose, hold.step.frames));
-  }
-  // The world without the held door's leaf (which moves): walking into it rules an edge out at
-  // once, before any IK.
+  // Bases: standing still, then every out-edge of the node in its original form; walking into
+  // the world without the held door's leaf (which moves) rules an edge out before any IK.
   std::vector<Box> fixed = c.worlds.obstacles(node.world);
   fixed.erase(fixed.begin() + static_cast<std::ptrdiff_t>(c.scene.boxes.size() + door));
-  for (int e : graph_.out_edges[node.graph_node]) {
-    const EdgeMove move = edge_move(graph_, node.pose, e, 0);
-    if (track_collides(*move.track, move.step.origin, fixed, c.params.body_margin_m, move.entry_shift,
-                       move.blend_frames))
-      continue;
-    Expansion x;
-    x.graph_node = graph_.edges[e].to;
-    x.pose = move.end;
-    x.cost = move.length_m;
-    x.duration_s = move.duration_s;
-    x.step = move.step;
-    if (!c.scene.inside_bounds(x.pose.x, x.pose.z, c.request.bounds_margin_m)) continue;
-    options.push_back(x);
-    bases.push_back(c.body.step_base(move.step, node.pose));
-  }
+  const std::vector<Expansion> options =
+      c.moves_from(node, graph_, c.params.open_hold_frames, fixed, c.params.body_margin_m);
+  std::vector<Motion> bases;
+  for (const Expansion& x : options)
+    bases.push_back(x.step.edge < 0 ? c.body.hold_base(node.graph_node, node.pose, x.step.frames)
+                                    : c.body.step_base(x.step, node.pose));
   for (size_t i = 0; i < options.size(); ++i) {
     Expansion x = options[i];
     const bool hold = x.step.edge < 0;
@@ -162,7 +130,7 @@ void DisplacementSkill::expand(const SearchNode& node, std::vector<Expansion>& o
     if (hold) {
       x.step.frames = frames;
       x.duration_s = frames / c.fps();
-      x.cost = 0.5 * x.duration_s;  // standing costs time
+      x.cost = ManipulationContext::standing_cost(x.duration_s);
     }
     x.world = c.worlds.add(std::move(next));
     x.step.payload = static_cast<int>(records_.size()) - 1;
@@ -184,7 +152,7 @@ void DisplacementSkill::superimpose(const PlanStep& step, LayeredMotion& lm, int
     const GripTarget g = c.grip(rec.door, rec.angles[k], rec.hand_in_leaf, rec.side);
     const ArmIkResult ik = solve_arm_ik_search(s, arm, root, m.pose(f), g.wrist, g.hand, {}, deg_to_rad(2.0),
                                                rec.swivels[k], deg_to_rad(20.0));
-    if (ik.status != IkStatus::Unreachable) set_arm(arm, ik, m.pose(f));
+    if (ik.status != IkStatus::Unreachable) set_arm_pose(arm, ik, m.pose(f));
     lm.contact[f] = {rec.door, arm.wrist, body.grip_in_hand(rec.side), g.handle};
     lm.door_angles[rec.door][f] = rec.angles[k];
   }

@@ -13,8 +13,7 @@ int find_side_joint(const Skeleton& s, bool left, const char* part) {
   for (const char* w : side_words[left ? 0 : 1]) {
     // A one-letter prefix must start the name ("LFoot"); a word may stand anywhere.
     for (int i = 0; i < s.size(); ++i) {
-      std::string lower = s.joints[i].name;
-      for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      const std::string lower = lowercase(s.joints[i].name);
       if (lower.find(part) == std::string::npos) continue;
       if (std::string(w).size() == 1 ? lower.rfind(w, 0) == 0 : lower.find(w) != std::string::npos) return i;
     }

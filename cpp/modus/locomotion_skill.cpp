@@ -53,6 +53,7 @@ EdgeMove edge_move(const MotionGraph& graph, const GroundPose& from, int e, int 
   const Segment& segment = graph.segments[edge.segment];
   EdgeMove m;
   m.step.edge = e;
+  m.to_node = edge.to;
   m.step.variant = variant;
   m.step.origin = GroundFrame(from).compose(edge.entry);
   m.step.frames = segment.last_frame - segment.first_frame;
@@ -63,6 +64,16 @@ EdgeMove edge_move(const MotionGraph& graph, const GroundPose& from, int e, int 
   m.length_m = m.track->length;
   m.duration_s = m.step.frames / graph.fps;
   return m;
+}
+
+Expansion EdgeMove::expansion() const {
+  Expansion x;
+  x.graph_node = to_node;
+  x.pose = end;
+  x.cost = length_m;
+  x.duration_s = duration_s;
+  x.step = step;
+  return x;
 }
 
 void LocomotionSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
@@ -100,14 +111,9 @@ void LocomotionSkill::expand(const SearchNode& node, std::vector<Expansion>& out
         const double d = planar_length(x - request_.goal_x, z - request_.goal_z);
         if (d < best_d) best_d = d, best_k = k;
       }
-      Expansion x;
-      x.graph_node = graph_.edges[e].to;
-      x.pose = move.end;
-      x.cost = move.length_m;
-      x.duration_s = move.duration_s;
+      Expansion x = move.expansion();
       x.goal_frames = best_d <= request_.goal_radius ? best_k : -1;
       x.closest_m = best_d;
-      x.step = move.step;
       out.push_back(x);
     }
   }

@@ -37,11 +37,14 @@ class LocomotionSkill : public Skill {
 // the plan records it, where it ends, and how the body fades in from the previous segment.
 struct EdgeMove {
   PlanStep step;
+  int to_node;  // the graph node it leads to
   GroundPose end;
   const SegmentTrack* track;
   Vec3 entry_shift;  // the previous root, seen from the segment's first root
   int blend_frames;
   double length_m, duration_s;
+  // As a partial motion: costing its length, ending at `end` in `to_node`.
+  Expansion expansion() const;
 };
 EdgeMove edge_move(const MotionGraph& graph, const GroundPose& from, int edge, int variant);
 

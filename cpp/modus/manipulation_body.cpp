@@ -1,19 +1,12 @@
 #include "modus/manipulation_body.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <string>
 
 #include "modus/motion_synthesis.hpp"
 
 namespace modus {
 namespace {
-
-bool on_chain(const Skeleton& s, int j, int ancestor) {
-  for (; j >= 0; j = s.joints[j].parent)
-    if (j == ancestor) return true;
-  return false;
-}
 
 Eigen::Vector3d rotation_vector(const Quat& q) {
   const Eigen::AngleAxisd aa(q.w() < 0 ? Quat(-q.coeffs()) : q);

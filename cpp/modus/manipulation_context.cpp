@@ -2,7 +2,29 @@
 
 #include <algorithm>
 
+#include "modus/locomotion_skill.hpp"
+
 namespace modus {
+
+std::vector<Expansion> ManipulationContext::moves_from(const SearchNode& node, const MotionGraph& graph,
+                                                       int hold_frames, const std::vector<Box>& obstacles,
+                                                       double margin) const {
+  std::vector<Expansion> moves(1);
+  Expansion& hold = moves[0];
+  hold.graph_node = node.graph_node;
+  hold.pose = node.pose;
+  hold.step.origin = node.pose;
+  hold.step.frames = hold_frames;
+  hold.duration_s = hold_frames / fps();
+  hold.cost = standing_cost(hold.duration_s);
+  for (int e : graph.out_edges[node.graph_node]) {
+    const EdgeMove move = edge_move(graph, node.pose, e, 0);
+    if (!scene.inside_bounds(move.end.x, move.end.z, request.bounds_margin_m)) continue;
+    if (track_collides(*move.track, move.step.origin, obstacles, margin, move.entry_shift, move.blend_frames)) continue;
+    moves.push_back(move.expansion());
+  }
+  return moves;
+}
 
 GripTarget ManipulationContext::grip(int door, double angle, const Quat& hand_in_leaf, Side side) const {
   const Door& d = scene.doors[door];

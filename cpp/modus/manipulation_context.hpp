@@ -10,6 +10,7 @@
 #include "modus/plan_types.hpp"
 #include "modus/random.hpp"
 #include "modus/scene.hpp"
+#include "modus/skill.hpp"
 #include "modus/timed_rrt.hpp"
 #include "modus/world_state.hpp"
 
@@ -60,6 +61,12 @@ class ManipulationContext {
     return o;
   }
   void set_fps(double fps) { fps_ = fps; }
+  // What standing still costs the search: half a metre a second.
+  static double standing_cost(double seconds) { return 0.5 * seconds; }
+  // Where a manipulation may go on from a node: standing still for `hold_frames`, then along each out-edge of its graph
+  // node in its original form that stays inside the floor and clear of `obstacles` by `margin`.
+  std::vector<Expansion> moves_from(const SearchNode& node, const MotionGraph& graph, int hold_frames,
+                                    const std::vector<Box>& obstacles, double margin) const;
   // The grip on a door's handle at an angle, for a hand orientation given relative to the leaf.
   GripTarget grip(int door, double angle, const Quat& hand_in_leaf, Side side) const;
   // Where the torso avoidance turns the spine: about the axis that moves the chest away from

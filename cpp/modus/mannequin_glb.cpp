@@ -17,8 +17,7 @@ struct MeshData {
 // Left limbs warm, right limbs cool, the trunk grey. "LeftArm", "l_arm" and "LHipJoint" are
 // left; "LowerBack" is not (a one-letter side prefix must be followed by a capital or '_').
 Vec3 side_color(const std::string& name) {
-  std::string n = name;
-  for (char& c : n) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string n = lowercase(name);
   auto prefixed = [&](char side) {
     return name.size() > 1 && std::tolower(static_cast<unsigned char>(name[0])) == side &&
            (std::isupper(static_cast<unsigned char>(name[1])) || name[1] == '_');

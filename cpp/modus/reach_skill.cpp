@@ -40,9 +40,7 @@ bool make_reach_problem(ManipulationContext& ctx, const Motion& base, const std:
   if (out.ik.status != IkStatus::Ok) return false;
 
   std::vector<Quat> layered(base.pose(n), base.pose(n) + s.size());
-  layered[arm.shoulder] = out.ik.shoulder_local;
-  layered[arm.elbow] = out.ik.elbow_local;
-  layered[arm.wrist] = out.ik.wrist_local;
+  set_arm_pose(arm, out.ik, layered.data());
   TimedRrtProblem& p = out.rrt;
   p.start = RrtConfig::Zero(9);
   p.goal = body.arm_offsets(side, base.pose(n), layered.data());
@@ -109,7 +107,7 @@ void ReachSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
       }
       const TimedRrtResult r = plan_timed_rrt(problem.rrt, c.rng, c.rrt_options());
       if (!r.success) continue;
-      records_.push_back({side, d, angle, problem.ik.swivel, problem.hand_in_leaf, r.path, r.direct});
+      records_.push_back({side, d, angle, problem.ik.swivel, problem.hand_in_leaf, r.path});
       WorldState next = c.worlds[node.world];
       next.grasp.door = d;
       next.grasp.side = side;
@@ -118,10 +116,7 @@ void ReachSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
       next.grasp.torso_angle = 0.0;
       const Quat* last = base.pose(base.frames() - 1);
       next.grasp.layer_end.assign(last, last + base.joint_count);
-      const ArmChain& arm = c.body.arm(side);
-      next.grasp.layer_end[arm.shoulder] = problem.ik.shoulder_local;
-      next.grasp.layer_end[arm.elbow] = problem.ik.elbow_local;
-      next.grasp.layer_end[arm.wrist] = problem.ik.wrist_local;
+      set_arm_pose(c.body.arm(side), problem.ik, next.grasp.layer_end.data());
       Expansion x;
       x.graph_node = node.graph_node;
       x.pose = node.pose;
@@ -150,9 +145,7 @@ void ReachSkill::superimpose(const PlanStep& step, LayeredMotion& lm, int first,
   RrtConfig fix = RrtConfig::Zero(9);
   if (ik.status == IkStatus::Ok || ik.status == IkStatus::JointLimit) {
     std::vector<Quat> layered(m.pose(last), m.pose(last) + s.size());
-    layered[arm.shoulder] = ik.shoulder_local;
-    layered[arm.elbow] = ik.elbow_local;
-    layered[arm.wrist] = ik.wrist_local;
+    set_arm_pose(arm, ik, layered.data());
     fix = body.arm_offsets(rec.side, m.pose(last), layered.data()) - rec.path[n];
   }
   const int blend = std::min(n, 12);

@@ -21,7 +21,6 @@ struct ReachRecord {
   double swivel;  // of the IK solution on the last frame
   Quat hand_in_leaf;
   std::vector<RrtConfig> path;  // arm offsets, frames 0..n of the base
-  bool direct;
 };
 
 // The reach problem on a base motion: from the base's own arm at frame 0 to the IK solution on
@@ -44,7 +43,6 @@ class ReachSkill : public Skill {
   bool floor_target(double& x, double& z) const override;
   void expand(const SearchNode& node, std::vector<Expansion>& out) override;
   void superimpose(const PlanStep& step, LayeredMotion& motion, int first, int last) const override;
-  const std::vector<ReachRecord>& records() const { return records_; }
 
  private:
   // The doors whose handle the character at this node could reach.

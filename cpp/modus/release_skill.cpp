@@ -1,7 +1,5 @@
 #include "modus/release_skill.hpp"
 
-#include "modus/locomotion_skill.hpp"
-
 namespace modus {
 
 void ReleaseSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
@@ -11,32 +9,9 @@ void ReleaseSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
   const ManipulationBody& body = c.body;
   const std::vector<Box>& obstacles = c.worlds.obstacles(node.world);
   const double margin = c.params.body_margin_m;
-  std::vector<Expansion> options;
-  {
-    Expansion hold;
-    hold.graph_node = node.graph_node;
-    hold.pose = node.pose;
-    hold.step.origin = node.pose;
-    hold.step.frames = c.params.release_hold_frames;
-    hold.duration_s = hold.step.frames / c.fps();
-    hold.cost = 0.5 * hold.duration_s;
-    options.push_back(hold);
-  }
-  for (int e : graph_.out_edges[node.graph_node]) {
-    const EdgeMove move = edge_move(graph_, node.pose, e, 0);
-    if (!c.scene.inside_bounds(move.end.x, move.end.z, c.request.bounds_margin_m)) continue;
-    // The body under the arm must be clear of the world (the door where it was left).
-    if (track_collides(*move.track, move.step.origin, obstacles, c.request.collision_margin_m, move.entry_shift,
-                       move.blend_frames))
-      continue;
-    Expansion x;
-    x.graph_node = graph_.edges[e].to;
-    x.pose = move.end;
-    x.cost = move.length_m;
-    x.duration_s = move.duration_s;
-    x.step = move.step;
-    options.push_back(x);
-  }
+  // The body under the arm must be clear of the world (the door where it was left).
+  std::vector<Expansion> options =
+      c.moves_from(node, graph_, c.params.release_hold_frames, obstacles, c.request.collision_margin_m);
   for (Expansion& x : options) {
     const Motion base =
         x.step.edge < 0 ? body.hold_base(node.graph_node, node.pose, x.step.frames) : body.step_base(x.step, node.pose);

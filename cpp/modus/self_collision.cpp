@@ -1,38 +1,15 @@
 #include "modus/self_collision.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <string>
 
 namespace modus {
-namespace {
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-bool has_word(const std::string& name, std::initializer_list<const char*> words) {
-  const std::string n = lower(name);
-  for (const char* w : words)
-    if (n.find(w) != std::string::npos) return true;
-  return false;
-}
-
-// True when joint j lies on the chain from `ancestor` down (ancestor included).
-bool below(const Skeleton& s, int j, int ancestor) {
-  for (; j >= 0; j = s.joints[j].parent)
-    if (j == ancestor) return true;
-  return false;
-}
-
-}  // namespace
 
 std::vector<CapsulePair> self_collision_pairs(const Skeleton& s, const BodyModel& body) {
   // The arms start at their upper-arm joints (named *Arm, *UpperArm, ...).
   std::vector<int> arm_roots;
   for (int j = 0; j < s.size(); ++j) {
-    const std::string n = lower(s.joints[j].name);
+    const std::string n = lowercase(s.joints[j].name);
     if ((n.size() >= 3 && n.compare(n.size() - 3, 3, "arm") == 0 && n.find("fore") == std::string::npos &&
          n.find("lower") == std::string::npos) ||
         n.find("upperarm") != std::string::npos)
@@ -40,7 +17,7 @@ std::vector<CapsulePair> self_collision_pairs(const Skeleton& s, const BodyModel
   }
   auto arm_of = [&](const Capsule& c) {
     for (int r : arm_roots)
-      if (below(s, c.joint_a, r)) return r;
+      if (on_chain(s, c.joint_a, r)) return r;
     return -1;
   };
   std::vector<CapsulePair> pairs;
@@ -51,8 +28,8 @@ std::vector<CapsulePair> self_collision_pairs(const Skeleton& s, const BodyModel
       const Capsule& cb = body.capsules[b];
       if (arm_of(cb) >= 0 || cb.to_end_site) continue;  // arms against arms, and the head: left out
       const std::string parent = s.joints[cb.joint_a].name;
-      const bool torso = has_word(parent, {"spine", "back", "chest", "hips", "pelvis", "abdomen"});
-      const bool leg = has_word(parent, {"upleg", "thigh", "upperleg", "leg", "knee", "calf"});
+      const bool torso = name_has(parent, {"spine", "back", "chest", "hips", "pelvis", "abdomen"});
+      const bool leg = name_has(parent, {"upleg", "thigh", "upperleg", "leg", "knee", "calf"});
       if (!torso && !leg) continue;
       if (ca.joint_a == cb.joint_b || ca.joint_b == cb.joint_a || ca.joint_a == cb.joint_a) continue;
       pairs.push_back({static_cast<int>(a), static_cast<int>(b)});

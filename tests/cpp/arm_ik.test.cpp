@@ -60,9 +60,7 @@ TEST_CASE("arm IK round trip on 1000 random reachable targets") {
     std::vector<Quat> start(clip.motion.pose(frame), clip.motion.pose(frame) + s.size());
     const ArmIkResult r = solve_arm_ik_search(s, arm, root, start.data(), target, orientation);
     if (r.status != IkStatus::Ok) continue;
-    start[arm.shoulder] = r.shoulder_local;
-    start[arm.elbow] = r.elbow_local;
-    start[arm.wrist] = r.wrist_local;
+    set_arm_pose(arm, r, start.data());
     forward_kinematics(s, root, start.data(), p.data(), w.data());
     const double position_error = (p[arm.wrist] - target).norm();
     const double orientation_error = w[arm.wrist].angularDistance(orientation);

@@ -43,9 +43,7 @@ TEST_CASE("self-collision: a forearm folded into the belly is found") {
   std::vector<Quat> pose(m.pose(0), m.pose(0) + sk.size());
   const ArmIkResult ik = solve_arm_ik(sk, arm, m.root_positions[0], pose.data(), navel, wr[arm.wrist], 0.0);
   REQUIRE(ik.status != IkStatus::Unreachable);
-  pose[arm.shoulder] = ik.shoulder_local;
-  pose[arm.elbow] = ik.elbow_local;
-  pose[arm.wrist] = ik.wrist_local;
+  set_arm_pose(arm, ik, pose.data());
   forward_kinematics(sk, m.root_positions[0], pose.data(), wp.data(), wr.data());
   capsule_points(sk, s.body(), wp.data(), wr.data(), points);
   CHECK(self_collision(s.body(), self_collision_pairs(sk, s.body()), points) >= 0);
