@@ -55,6 +55,19 @@ class ManipulationContext {
   Random rng;
 
   double fps() const { return fps_; }
+  // An arm RRT problem over frames 0..frames of a base motion, from one layer configuration to
+  // another, sampled within 0.8 rad around both, at the arm's speed limit (validity: the caller's).
+  TimedRrtProblem arm_problem(const RrtConfig& start, const RrtConfig& goal, int frames) const {
+    TimedRrtProblem p;
+    p.start = start;
+    p.goal = goal;
+    p.start_frame = 0;
+    p.goal_frame = frames;
+    p.lower = start.cwiseMin(goal).array() - 0.8;
+    p.upper = start.cwiseMax(goal).array() + 0.8;
+    p.max_step = params.arm_speed_rad_s / fps();
+    return p;
+  }
   TimedRrtOptions rrt_options() const {
     TimedRrtOptions o;
     o.max_iterations = params.rrt_iterations;

@@ -42,13 +42,7 @@ bool make_reach_problem(ManipulationContext& ctx, const Motion& base, const std:
   std::vector<Quat> layered(base.pose(n), base.pose(n) + s.size());
   set_arm_pose(arm, out.ik, layered.data());
   TimedRrtProblem& p = out.rrt;
-  p.start = RrtConfig::Zero(9);
-  p.goal = body.arm_offsets(side, base.pose(n), layered.data());
-  p.start_frame = 0;
-  p.goal_frame = n;
-  p.lower = p.start.cwiseMin(p.goal).array() - 0.8;
-  p.upper = p.start.cwiseMax(p.goal).array() + 0.8;
-  p.max_step = ctx.params.arm_speed_rad_s / ctx.fps();
+  p = ctx.arm_problem(RrtConfig::Zero(9), body.arm_offsets(side, base.pose(n), layered.data()), n);
   // A state: the arm offset from the base's own posture at that frame, free of the world.
   const Motion* m = &base;
   const ManipulationBody* b = &body;

@@ -16,14 +16,8 @@ void ReleaseSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
     const Motion base =
         x.step.edge < 0 ? body.hold_base(node.graph_node, node.pose, x.step.frames) : body.step_base(x.step, node.pose);
     const int n = base.frames() - 1;
-    TimedRrtProblem p;
-    p.start = body.arm_offsets(grasp.side, base.pose(0), grasp.layer_end.data());
-    p.goal = RrtConfig::Zero(9);
-    p.start_frame = 0;
-    p.goal_frame = n;
-    p.lower = p.start.cwiseMin(p.goal).array() - 0.8;
-    p.upper = p.start.cwiseMax(p.goal).array() + 0.8;
-    p.max_step = c.params.arm_speed_rad_s / c.fps();
+    TimedRrtProblem p =
+        c.arm_problem(body.arm_offsets(grasp.side, base.pose(0), grasp.layer_end.data()), RrtConfig::Zero(9), n);
     const Side side = grasp.side;
     const double torso = grasp.torso_angle;
     const Vec3 axis = grasp.torso_axis;
