@@ -24,7 +24,7 @@ data: deps
 
 native: deps
 	@mkdir -p build
-	@cmake -S . -B $(NATIVE) -DCMAKE_BUILD_TYPE=Release > $(NATIVE).configure.log 2>&1 || { mkdir -p build; cat $(NATIVE).configure.log; exit 1; }
+	@cmake -S . -B $(NATIVE) -DCMAKE_BUILD_TYPE=Release -DMODUS_CHECK_LAYERS=ON > $(NATIVE).configure.log 2>&1 || { mkdir -p build; cat $(NATIVE).configure.log; exit 1; }
 	@cmake --build $(NATIVE) -j$(JOBS)
 
 sanitize: deps
@@ -86,7 +86,7 @@ bench: deps
 	@node bench/run.mjs
 
 format:
-	@clang-format -i cpp/modus/*.[ch]pp cpp/cli/*.[ch]pp wasm/*.cpp tests/cpp/*.[ch]pp bench/*.cpp
+	@clang-format -i cpp/modus/*/*.[ch]pp cpp/cli/*.[ch]pp wasm/*.cpp tests/cpp/*.[ch]pp tests/cpp/*/*.cpp bench/*.[ch]pp
 
 clean:
 	rm -rf build web/dist web/generated $(WEB_PUBLIC)/mocap $(WEB_PUBLIC)/scenes

@@ -1,5 +1,5 @@
 add_library(modus_bench_support STATIC bench_support.cpp)
-target_link_libraries(modus_bench_support PUBLIC modus_core)
+target_link_libraries(modus_bench_support PUBLIC modus_all)
 
 add_executable(modus_bench bench_main.cpp)
 target_link_libraries(modus_bench PRIVATE modus_bench_support)

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "bench_support.hpp"
-#include "modus/scene_json.hpp"
+#include "modus/io/scene_json.hpp"
 #include "modus_rrt_run.hpp"
 #include "ompl_direction_probe.hpp"
 #include "ompl_rrt_connect.hpp"

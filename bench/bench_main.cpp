@@ -7,9 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "bench_support.hpp"
-#include "modus/planning_session.hpp"
-#include "modus/scene_json.hpp"
-#include "modus/task_json.hpp"
+#include "modus/io/scene_json.hpp"
+#include "modus/io/task_json.hpp"
+#include "modus/session/planning_session.hpp"
 
 using modus_bench::median;
 using modus_bench::read_text;

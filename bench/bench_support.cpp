@@ -5,7 +5,7 @@
 #include <limits>
 #include <sstream>
 
-#include "modus/manifest_json.hpp"
+#include "modus/io/manifest_json.hpp"
 
 namespace modus_bench {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "modus/planning_session.hpp"
+#include "modus/session/planning_session.hpp"
 
 namespace modus_bench {
 

@@ -20,6 +20,8 @@
 #include <unordered_map>
 #include <utility>
 
+#include "modus/core/hashing.hpp"
+
 namespace modus_bench {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -61,13 +63,13 @@ class FrameChecker {
   using Key = std::array<double, kMaxCoordinates>;
   struct KeyHash {
     std::size_t operator()(const Key& k) const {
-      uint64_t h = 1469598103934665603ULL;
+      modus::Fnv1a h;
       for (double d : k) {
         uint64_t bits;
         std::memcpy(&bits, &d, sizeof bits);
-        h = (h ^ bits) * 1099511628211ULL;
+        h.word(bits);
       }
-      return static_cast<std::size_t>(h);
+      return static_cast<std::size_t>(h.value());
     }
   };
   std::unordered_map<Key, bool, KeyHash> memo_;

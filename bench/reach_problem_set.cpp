@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "modus/math.hpp"
-#include "modus/random.hpp"
-#include "modus/timed_rrt.hpp"
+#include "modus/core/math.hpp"
+#include "modus/core/random.hpp"
+#include "modus/planner/timed_rrt.hpp"
 
 namespace modus_bench {
 namespace {

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "modus/manipulation_context.hpp"
-#include "modus/reach_skill.hpp"
+#include "modus/skills/manipulation_context.hpp"
+#include "modus/skills/reach_skill.hpp"
 
 namespace modus_bench {
 

@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "modus/timed_rrt.hpp"
+#include "modus/planner/timed_rrt.hpp"
 
 namespace modus_bench {
 

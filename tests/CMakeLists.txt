@@ -1,9 +1,10 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-file(GLOB MODUS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/*.cpp)
+file(GLOB_RECURSE MODUS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/*.cpp)
 add_executable(modus_tests ${MODUS_TEST_SOURCES})
-target_link_libraries(modus_tests PRIVATE modus_core Catch2::Catch2)
+target_link_libraries(modus_tests PRIVATE modus_all Catch2::Catch2)
+target_include_directories(modus_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
 target_compile_definitions(modus_tests PRIVATE MODUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(modus_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 if(MODUS_SANITIZE)

@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "modus/graph_plots.hpp"
-#include "modus/input_error.hpp"
-#include "modus/mannequin_glb.hpp"
-#include "modus/planning_session.hpp"
-#include "modus/report_json.hpp"
-#include "modus/scene_json.hpp"
-#include "modus/task_json.hpp"
+#include "modus/core/input_error.hpp"
+#include "modus/io/mannequin_glb.hpp"
+#include "modus/io/scene_json.hpp"
+#include "modus/io/task_json.hpp"
+#include "modus/session/planning_session.hpp"
+#include "modus/session/report_json.hpp"
+#include "modus/viz/graph_plots.hpp"
 
 namespace {
 

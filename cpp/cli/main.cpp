@@ -11,17 +11,17 @@
 #include <sstream>
 
 #include "arguments.hpp"
-#include "modus/bvh.hpp"
-#include "modus/graph_file.hpp"
-#include "modus/graph_plots.hpp"
-#include "modus/input_error.hpp"
-#include "modus/manifest_json.hpp"
-#include "modus/mannequin_glb.hpp"
-#include "modus/motion_import.hpp"
-#include "modus/planning_session.hpp"
-#include "modus/report_json.hpp"
-#include "modus/scene_json.hpp"
-#include "modus/task_json.hpp"
+#include "modus/core/input_error.hpp"
+#include "modus/io/bvh.hpp"
+#include "modus/io/graph_file.hpp"
+#include "modus/io/manifest_json.hpp"
+#include "modus/io/mannequin_glb.hpp"
+#include "modus/io/motion_import.hpp"
+#include "modus/io/scene_json.hpp"
+#include "modus/io/task_json.hpp"
+#include "modus/session/planning_session.hpp"
+#include "modus/session/report_json.hpp"
+#include "modus/viz/graph_plots.hpp"
 
 #ifndef MODUS_SOURCE_DIR
 #define MODUS_SOURCE_DIR "."

@@ -7,10 +7,10 @@
 #include <sstream>
 #include <string>
 
-#include "modus/input_error.hpp"
-#include "modus/manifest_json.hpp"
-#include "modus/planning_session.hpp"
-#include "modus/scene_json.hpp"
+#include "modus/core/input_error.hpp"
+#include "modus/io/manifest_json.hpp"
+#include "modus/io/scene_json.hpp"
+#include "modus/session/planning_session.hpp"
 
 namespace modus::test {
 

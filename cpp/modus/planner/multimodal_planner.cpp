@@ -1,0 +1,369 @@
+#include "modus/planner/multimodal_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "modus/core/hashing.hpp"
+#include "modus/planner/floor_distance.hpp"
+
+namespace modus {
+namespace {
+
+struct TreeNode {
+  SearchNode node;  // node.step: the partial motion that led here
+  int parent;
+};
+
+// Frontier entry. f is kept in whole micrometres: costs that differ only by rounding (a
+// deformed step is as long as the original) are then equal on every platform, and the tie
+// goes to the older node, so native and WebAssembly searches expand the same nodes.
+struct Open {
+  int64_t f_um;
+  int id;
+  Open(double f, int node) : f_um(std::llround(f * 1e6)), id(node) {}
+  bool operator>(const Open& o) const { return f_um != o.f_um ? f_um > o.f_um : id > o.id; }
+};
+
+uint64_t cell_key(double x, double z, double cell) {
+  const auto ix = static_cast<int64_t>(std::floor(x / cell)) & 0xFFFFFFF;
+  const auto iz = static_cast<int64_t>(std::floor(z / cell)) & 0xFFFFFFF;
+  return (static_cast<uint64_t>(ix) << 28) ^ static_cast<uint64_t>(iz);
+}
+
+// Grid culling counts nodes per floor cell, mode and heading quadrant: a crowd walking one way
+// past a cell does not crowd out the few that face another way (toward a door, say).
+uint64_t cull_key(int mode, const GroundPose& p, double cell) {
+  const auto quadrant = static_cast<uint64_t>(std::floor((p.heading + kPi) / (kPi / 2.0))) & 3;
+  return cell_key(p.x, p.z, cell) ^ (static_cast<uint64_t>(mode) << 58) ^ (quadrant << 56);
+}
+
+uint64_t state_key(int mode, int node, uint64_t world, const GroundPose& p, double cell, double heading_bin) {
+  const auto ix = static_cast<int64_t>(std::floor(p.x / cell)) & 0xFFFFF;
+  const auto iz = static_cast<int64_t>(std::floor(p.z / cell)) & 0xFFFFF;
+  const auto ih = static_cast<int64_t>(std::floor((p.heading + kPi) / heading_bin)) & 0x3FF;
+  return (static_cast<uint64_t>(mode) << 58) ^ (static_cast<uint64_t>(node) << 50) ^ (static_cast<uint64_t>(ix) << 30) ^
+         (static_cast<uint64_t>(iz) << 10) ^ static_cast<uint64_t>(ih) ^ (world * 0x9e3779b97f4a7c15ULL);
+}
+
+// The heuristic's floor keeps this far from every box: no root comes nearer (the torso and
+// the swinging arms stand out further), so gaps the body cannot use read as closed.
+constexpr double kFloorInflate = 0.15;
+
+// Behind doors left open the heuristic's floor keeps half a body's width from every box, so
+// that a gap the body cannot pass reads as closed (and the search does not flood the room in
+// front of a door opened too little).
+constexpr double kSettledInflate = 0.25;
+
+// A number for messages: "2.6", "0.25", "10".
+std::string short_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", v);
+  return text;
+}
+
+// Where the search may go: the scene's bounds, or without them the rectangle around the
+// start, the goal and every box, with room to walk around them; so that an unreachable goal
+// exhausts the search instead of running into the time limit.
+Scene with_search_bounds(const Scene& scene, const PlanRequest& req) {
+  Scene s = scene;
+  if (s.has_bounds) return s;
+  const double room = 2.0;
+  s.min_x = std::min(req.start.x, req.goal_x) - room;
+  s.max_x = std::max(req.start.x, req.goal_x) + room;
+  s.min_z = std::min(req.start.z, req.goal_z) - room;
+  s.max_z = std::max(req.start.z, req.goal_z) + room;
+  for (const Box& b : scene.boxes) {
+    const double r = b.bounding_radius() + room;
+    s.min_x = std::min(s.min_x, b.center_x - r);
+    s.max_x = std::max(s.max_x, b.center_x + r);
+    s.min_z = std::min(s.min_z, b.center_z - r);
+    s.max_z = std::max(s.max_z, b.center_z + r);
+  }
+  s.has_bounds = true;
+  return s;
+}
+
+// A reason the request cannot be planned at all, or "".
+std::string precheck(const Scene& scene, const PlanRequest& req) {
+  const Vec3 goal_point(req.goal_x, 0.9, req.goal_z);
+  for (const Box& b : scene.boxes) {
+    if (b.squared_distance(goal_point) < 0.15 * 0.15)
+      return "the goal (" + short_number(req.goal_x) + ", " + short_number(req.goal_z) + ") is inside " + b.name;
+    if (b.squared_distance({req.start.x, 0.9, req.start.z}) < 0.1 * 0.1)
+      return "the start position is inside " + b.name;
+  }
+  if (!scene.inside_bounds(req.goal_x, req.goal_z, 0.0)) return "the goal is outside the floor bounds";
+  return "";
+}
+
+}  // namespace
+
+struct MultimodalSearch::State {
+  using Clock = std::chrono::steady_clock;
+  State(const std::vector<Skill*>& skill_set, const Task& t, const MotionGraph& g, const Scene& given_scene,
+        const PlanRequest& r, const WorldStates* w)
+      : worlds(w),
+        task(t),
+        graph(g),
+        req(r),
+        scene(with_search_bounds(given_scene, r)),
+        floor(scene, r.goal_x, r.goal_z, r.floor_cell_m, kFloorInflate),
+        t0(Clock::now()) {
+    for (const TaskSkill& k : task.skills) {
+      auto it = std::find_if(skill_set.begin(), skill_set.end(), [&](Skill* s) { return s->name() == k.skill; });
+      if (it == skill_set.end())
+        throw std::invalid_argument("the task names skill '" + k.skill + "', which is not in the set");
+      skills.push_back(*it);
+    }
+    for (size_t m = 0; m < task.modes.size(); ++m) lambda.push_back(task.activated(static_cast<int>(m)));
+    // Fewest mode changes from each mode to the goal mode, over tau (breadth first, backwards).
+    modes_left.assign(task.modes.size(), -1);
+    modes_left[task.goal_mode] = 0;
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (size_t m = 0; m < task.modes.size(); ++m)
+        for (int n : task.next[m])
+          if (modes_left[n] >= 0 && static_cast<int>(m) != n &&
+              (modes_left[m] < 0 || modes_left[n] + 1 < modes_left[m])) {
+            modes_left[m] = modes_left[n] + 1;
+            grew = true;
+          }
+    }
+    heading_bin = deg_to_rad(req.closed_heading_deg);
+    // Modes whose way on goes through a skill acting at one place: h goes there, then on.
+    subgoal.resize(task.modes.size());
+    for (size_t m = 0; m < task.modes.size(); ++m)
+      for (int k : lambda[m]) {
+        double x, z;
+        if (task.skills[k].to_mode == static_cast<int>(m) || !skills[k]->floor_target(x, z)) continue;
+        auto to_target = std::make_shared<FloorDistance>(scene, x, z, req.floor_cell_m, kFloorInflate);
+        const double on = floor.at(x, z);
+        if (std::isfinite(on)) subgoal[m] = {to_target, on};
+        break;
+      }
+  }
+  double elapsed_ms() const { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+  double heuristic(const GroundPose& p, int world = 0, int mode = -1) const {
+    const int left = mode < 0 ? 0 : modes_left[mode];
+    if (left < 0) return std::numeric_limits<double>::infinity();
+    const double changes = left * req.mode_change_cost_m;
+    if (mode >= 0 && subgoal[mode].first)
+      return std::max(0.0, subgoal[mode].first->at(p.x, p.z) - 0.5) + subgoal[mode].second + changes;
+    return std::max(0.0, floor_of(world).at(p.x, p.z) - req.goal_radius) + changes;
+  }
+  // The walking distance with the leaves a world state leaves settled, shared by the states
+  // whose leaves stand alike (to a tenth of a degree).
+  // Looked up once per world state: h is asked for every child.
+  const FloorDistance& floor_of(int world) const {
+    if (world == 0 || !worlds) return floor;
+    if (static_cast<int>(floor_by_world.size()) <= world) floor_by_world.resize(world + 1, nullptr);
+    if (!floor_by_world[world]) floor_by_world[world] = &make_floor_of(world);
+    return *floor_by_world[world];
+  }
+  const FloorDistance& make_floor_of(int world) const {
+    const std::vector<Box> leaves = worlds->settled_leaves(world);
+    if (leaves.empty()) return floor;
+    Fnv1a hash;
+    for (const Box& b : leaves)
+      for (double v : {b.center_x, b.center_z, b.yaw})
+        hash.word(static_cast<uint64_t>(std::llround(v * 1e3) + (1LL << 40)));
+    const uint64_t key = hash.value();
+    auto it = floors.find(key);
+    if (it == floors.end()) {
+      Scene with = scene;
+      with.boxes.insert(with.boxes.end(), leaves.begin(), leaves.end());
+      it = floors
+               .emplace(key, std::make_unique<FloorDistance>(with, req.goal_x, req.goal_z, req.floor_cell_m,
+                                                             kSettledInflate))
+               .first;
+    }
+    return *it->second;
+  }
+
+  const WorldStates* worlds;
+  const Task& task;
+  const MotionGraph& graph;
+  const PlanRequest req;
+  const Scene scene;
+  // Walking distance around the boxes; infinite where walls cut a place off from the goal.
+  const FloorDistance floor;
+  const Clock::time_point t0;
+  std::vector<Skill*> skills;
+  std::vector<std::vector<int>> lambda;
+  std::vector<int> modes_left;  // -1: the goal mode cannot follow
+  // Per mode, when set: the walking distance to where the mode's way on begins, and from there
+  // to the goal.
+  std::vector<std::pair<std::shared_ptr<FloorDistance>, double>> subgoal;
+  double heading_bin = 0;
+
+  PlanResult result;
+  std::vector<TreeNode> tree;
+  std::priority_queue<Open, std::vector<Open>, std::greater<Open>> open;
+  std::unordered_set<uint64_t> closed;
+  std::unordered_map<uint64_t, int> per_cell;
+  mutable std::unordered_map<uint64_t, std::unique_ptr<FloorDistance>> floors;
+  mutable std::vector<const FloorDistance*> floor_by_world;  // into floors, or &floor
+  std::vector<Expansion> children;
+  bool any_child = false, done = false, cancel_requested = false;
+  double last_progress = 0.0;
+};
+
+MultimodalSearch::MultimodalSearch(const std::vector<Skill*>& skills, const Task& task, const MotionGraph& graph,
+                                   const Scene& scene, const PlanRequest& request, const WorldStates* worlds)
+    : s_(std::make_unique<State>(skills, task, graph, scene, request, worlds)) {
+  State& s = *s_;
+  PlanResult& result = s.result;
+  result.start_node = start_node_for_seed(graph, request.seed);
+  result.best_distance_m = planar_length(request.start.x - request.goal_x, request.start.z - request.goal_z);
+  result.reason = precheck(s.scene, request);
+  if (result.reason.empty() && !s.floor.reachable(request.start.x, request.start.z))
+    result.reason = "the goal is unreachable: walls separate it from the start";
+  if (!result.reason.empty()) {
+    s.done = true;
+    result.plan_ms = s.elapsed_ms();
+    return;
+  }
+  for (const TaskSkill& k : task.skills) result.skills.push_back({k.skill});
+  s.tree.push_back({{task.start_mode, result.start_node, request.start, 0.0, 0, 0.0, 0, {}, request.start}, -1});
+  s.open.push({request.heuristic_weight * s.heuristic(request.start, 0, task.start_mode), 0});
+}
+
+MultimodalSearch::~MultimodalSearch() = default;
+
+void MultimodalSearch::cancel() { s_->cancel_requested = true; }
+bool MultimodalSearch::done() const { return s_->done; }
+const PlanResult& MultimodalSearch::result() const { return s_->result; }
+
+PlanProgress MultimodalSearch::progress() const {
+  const State& s = *s_;
+  return {s.result.expansions, static_cast<long>(s.open.size()), s.result.best_distance_m, s.elapsed_ms(),
+          static_cast<int>(s.result.solutions.size())};
+}
+
+bool MultimodalSearch::run(double slice_ms) {
+  State& s = *s_;
+  if (s.done) return true;
+  const PlanRequest& req = s.req;
+  PlanResult& result = s.result;
+  const double slice_end = s.elapsed_ms() + slice_ms;
+  bool stop = false;
+  while (!s.open.empty() && !stop) {
+    {  // every expansion: a clock read costs far less than one expansion
+      const double now = s.elapsed_ms();
+      if (now > req.time_limit_s * 1000.0) {
+        result.reason = "time limit of " + short_number(req.time_limit_s) + " s reached";
+        break;
+      }
+      if (s.cancel_requested || (req.cancelled && req.cancelled())) {
+        result.reason = "cancelled";
+        break;
+      }
+      if (req.progress && now - s.last_progress >= req.progress_interval_ms) {
+        s.last_progress = now;
+        req.progress(progress());
+      }
+      if (now >= slice_end) return false;  // more to do: call run again
+    }
+    if (result.expansions >= req.max_expansions) {
+      result.reason = "expansion limit of " + std::to_string(req.max_expansions) + " reached";
+      break;
+    }
+    const int id = s.open.top().id;
+    s.open.pop();
+    result.expansions++;
+    const SearchNode node = s.tree[id].node;
+    for (int k : s.lambda[node.mode]) {
+      Skill* skill = s.skills[k];
+      if (!skill->can_activate(node)) {
+        result.activation_refusals++;
+        continue;
+      }
+      result.skill_calls++;
+      s.children.clear();
+      const double t0 = s.elapsed_ms();
+      skill->expand(node, s.children);
+      SkillStats& stats = result.skills[k];
+      stats.calls++;
+      stats.children += static_cast<long>(s.children.size());
+      stats.ms += s.elapsed_ms() - t0;
+      int best_goal = -1;  // this expansion's cheapest child that ends in the goal
+      for (size_t c = 0; c < s.children.size(); ++c) {
+        Expansion& x = s.children[c];
+        s.any_child = true;
+        x.step.skill = k;
+        x.step.mode = s.task.skills[k].to_mode;
+        x.step.superimposed = skill->composition() == Composition::Superimpose;
+        result.best_distance_m = std::min(result.best_distance_m, x.closest_m);
+        if (x.step.mode == s.task.goal_mode && x.goal_frames >= 0) {
+          if (best_goal < 0 || x.cost < s.children[best_goal].cost) best_goal = static_cast<int>(c);
+          continue;
+        }
+        const int world = x.world >= 0 ? x.world : node.world;
+        const uint64_t world_key = s.worlds && world > 0 ? s.worlds->signature(world) : 0;
+        if (!s.closed.insert(state_key(x.step.mode, x.graph_node, world_key, x.pose, req.closed_cell_m, s.heading_bin))
+                 .second)
+          continue;
+        const double h = s.heuristic(x.pose, world, x.step.mode);
+        if (!std::isfinite(h)) continue;
+        if (req.cull_max_nodes > 0 &&
+            ++s.per_cell[cull_key(x.step.mode, x.pose, req.cull_cell_m)] > req.cull_max_nodes) {
+          result.culled_nodes++;
+          continue;
+        }
+        const double g = node.g + x.cost;
+        s.tree.push_back({{x.step.mode, x.graph_node, x.pose, g, node.depth + 1, node.time_s + x.duration_s, world,
+                           x.step, node.pose},
+                          id});
+        result.tree.push_back(
+            {id, x.step.mode, x.step.skill, node.pose.x, node.pose.z, x.pose.x, x.pose.z, x.pose.heading});
+        s.open.push({g + req.heuristic_weight * h, static_cast<int>(s.tree.size()) - 1});
+      }
+      if (best_goal >= 0) {
+        // A solution: the branch up to here, the last partial motion stopped in the goal.
+        const Expansion& x = s.children[best_goal];
+        Solution sol;
+        sol.cost = node.g + x.cost;
+        PlanStep last = x.step;
+        last.frames = x.goal_frames;
+        sol.steps.push_back(last);
+        for (int n = id; s.tree[n].parent >= 0; n = s.tree[n].parent) sol.steps.push_back(s.tree[n].node.step);
+        std::reverse(sol.steps.begin(), sol.steps.end());
+        result.solutions.push_back(std::move(sol));
+      }
+    }
+    result.frontier_max = std::max(result.frontier_max, static_cast<long>(s.open.size()));
+    stop = static_cast<int>(result.solutions.size()) >= req.max_solutions;
+  }
+  s.done = true;
+  result.tree_nodes = static_cast<long>(s.tree.size());
+  result.plan_ms = s.elapsed_ms();
+  if (!result.solutions.empty()) {
+    std::stable_sort(result.solutions.begin(), result.solutions.end(),
+                     [](const Solution& a, const Solution& b) { return a.cost < b.cost; });
+    result.success = true;
+    result.reason.clear();
+    result.steps = result.solutions.front().steps;
+  } else if (result.reason.empty()) {
+    result.reason = s.any_child ? "the goal is unreachable: the search exhausted every collision-free motion "
+                                  "(closest approach " +
+                                      short_number(result.best_distance_m) + " m)"
+                                : "no collision-free motion leaves the start pose";
+  }
+  return true;
+}
+
+PlanResult plan_multimodal(const std::vector<Skill*>& skills, const Task& task, const MotionGraph& graph,
+                           const Scene& scene, const PlanRequest& request) {
+  MultimodalSearch search(skills, task, graph, scene, request);
+  search.run(std::numeric_limits<double>::infinity());
+  return search.result();
+}
+
+}  // namespace modus

@@ -1,0 +1,54 @@
+// sigma_reach(s, s') (paper 3.2): the hand reaches a door's handle while the character walks.
+// s is the last locomotion segment of the branch; s' is its last frame with the arm put on
+// the handle by analytic IK. A time-parameterised RRT moves the arm from the segment's own
+// posture to s' without touching the world while the body underneath walks, first trying the
+// arm's change spread smoothly over the frames. The arm layer is superimposed on the segment.
+#pragma once
+
+#include <vector>
+
+#include "modus/planner/skill.hpp"
+#include "modus/planner/timed_rrt.hpp"
+#include "modus/skills/manipulation_context.hpp"
+
+namespace modus {
+
+// One arm motion onto a handle, as planned: offsets per frame of the base segment.
+struct ReachRecord {
+  Side side;
+  int door;
+  double angle;   // the door's angle
+  double swivel;  // of the IK solution on the last frame
+  Quat hand_in_leaf;
+  std::vector<RrtConfig> path;  // arm offsets, frames 0..n of the base
+};
+
+// The reach problem on a base motion: from the base's own arm at frame 0 to the IK solution on
+// the handle at its last frame. False (with the IK's status) when the handle cannot be held there.
+struct ReachProblem {
+  TimedRrtProblem rrt;
+  ArmIkResult ik;
+  Quat hand_in_leaf;
+};
+bool make_reach_problem(ManipulationContext& ctx, const Motion& base, const std::vector<Box>& obstacles, int door,
+                        double angle, Side side, ReachProblem& out);
+
+class ReachSkill : public Skill {
+ public:
+  explicit ReachSkill(std::shared_ptr<ManipulationContext> ctx) : ctx_(std::move(ctx)) {}
+  std::string name() const override { return "reach"; }
+  Composition composition() const override { return Composition::Superimpose; }
+  bool can_activate(const SearchNode& node) const override;
+  // In front of the first door's handle.
+  bool floor_target(double& x, double& z) const override;
+  void expand(const SearchNode& node, std::vector<Expansion>& out) override;
+  void superimpose(const PlanStep& step, LayeredMotion& motion, int first, int last) const override;
+
+ private:
+  // The doors whose handle the character at this node could reach.
+  std::vector<int> doors_in_reach(const SearchNode& node) const;
+  std::shared_ptr<ManipulationContext> ctx_;
+  std::vector<ReachRecord> records_;
+};
+
+}  // namespace modus

@@ -1,0 +1,20 @@
+// Footskate cleanup: while a heel is on the floor it is pinned where it landed, by leg IK;
+// when it lifts, the correction fades out. This removes the sliding that transitions and
+// their blends add to the source motion. (Pinning the toe too, by turning the foot, popped
+// when heel and toe pins disagreed: left for later.)
+#pragma once
+
+#include "modus/motion/motion.hpp"
+#include "modus/quality/motion_quality.hpp"
+
+namespace modus {
+
+struct FootLockParams {
+  int release_frames = 12;         // frames over which a correction fades after the foot lifts
+  double max_correction_m = 0.06;  // a lock pulling further than this is let go (a pivoting foot)
+};
+
+void lock_feet(const Skeleton& skeleton, const FootSlideMeter& meter, Motion& motion,
+               const FootLockParams& params = {});
+
+}  // namespace modus
