@@ -150,7 +150,7 @@ class Planner {
   std::string modeNames() const { return nlohmann::json(mode_names_).dump(); }
   val mannequinGlb() {
     if (body_glb_.empty() && session_.has_graph())
-      body_glb_ = modus::make_mannequin_glb(session_.database().skeleton, session_.body());
+      body_glb_ = modus::make_mannequin_glb(session_.database().skeleton, session_.joints(), session_.body());
     return val(emscripten::typed_memory_view(body_glb_.size(), body_glb_.data()));
   }
 

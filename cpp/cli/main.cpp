@@ -221,8 +221,9 @@ int command_mannequin(const Arguments& args) {
   if (!args.has("out")) throw UsageError("mannequin needs --out FILE.glb");
   modus::PlanningSession session;
   load_database(session, args, false);
-  const auto glb =
-      modus::make_mannequin_glb(session.database().skeleton, modus::make_body_model(session.database().skeleton));
+  const modus::Skeleton& skeleton = session.database().skeleton;
+  const modus::JointMap joints(skeleton);
+  const auto glb = modus::make_mannequin_glb(skeleton, joints, modus::make_body_model(skeleton, joints));
   write_file(args.value("out", ""), std::string(glb.begin(), glb.end()));
   return 0;
 }

@@ -1,25 +1,9 @@
 #include "modus/body/arm_ik.hpp"
 
 #include <cmath>
-#include <string>
-
-#include "modus/core/input_error.hpp"
 
 namespace modus {
 namespace {
-
-int find_joint(const Skeleton& s, Side side, const std::vector<std::vector<std::string>>& candidates) {
-  const std::string prefix = side == Side::Left ? "Left" : "Right";
-  const std::string letter = side == Side::Left ? "L" : "R";
-  for (const auto& names : candidates)
-    for (const std::string& n : names) {
-      for (const std::string& full : {prefix + n, letter + n, std::string(side == Side::Left ? "l_" : "r_") + n}) {
-        const int j = s.find(full);
-        if (j >= 0) return j;
-      }
-    }
-  return -1;
-}
 
 // An orthonormal frame from a main direction and a second one (made perpendicular).
 Eigen::Matrix3d frame_of(const Vec3& a, const Vec3& b) {
@@ -48,17 +32,12 @@ const char* ik_status_name(IkStatus s) {
   return "?";
 }
 
-ArmChain find_arm(const Skeleton& s, Side side, const std::vector<const Motion*>& clips) {
+ArmChain arm_chain(const Skeleton& s, const JointMap& joints, Side side, const std::vector<const Motion*>& clips) {
   ArmChain arm;
-  arm.shoulder = find_joint(s, side, {{"Arm", "UpperArm", "Shoulder_Joint"}});
-  arm.elbow = find_joint(s, side, {{"ForeArm", "LowerArm", "Elbow"}});
-  arm.wrist = find_joint(s, side, {{"Hand", "Wrist"}});
-  if (arm.shoulder < 0 || arm.elbow < 0 || arm.wrist < 0 || s.joints[arm.elbow].parent != arm.shoulder ||
-      s.joints[arm.wrist].parent != arm.elbow)
-    throw InputError(
-        "skeleton", 0,
-        std::string("no ") + (side == Side::Left ? "left" : "right") +
-            " arm chain (joints named like LeftArm, LeftForeArm, LeftHand, each the child of the previous)");
+  const LimbJoints& limb = joints.limbs(side);
+  arm.shoulder = limb.shoulder;
+  arm.elbow = limb.elbow;
+  arm.wrist = limb.wrist;
   arm.upper = s.joints[arm.elbow].offset.norm();
   arm.lower = s.joints[arm.wrist].offset.norm();
   arm.upper_dir = s.joints[arm.elbow].offset.normalized();

@@ -7,7 +7,8 @@
 #include <functional>
 #include <vector>
 
-#include "modus/motion/foot_plants.hpp"
+#include "modus/body/joint_map.hpp"
+#include "modus/core/side.hpp"
 #include "modus/motion/motion.hpp"
 
 namespace modus {
@@ -21,10 +22,11 @@ struct ArmChain {
   double max_wrist_deviation = deg_to_rad(100.0);
 };
 
-// Finds the arm of one side by joint names (LeftArm / LeftForeArm / LeftHand, ...). The elbow
-// hinge is estimated from the clips' elbow rotations (their mean axis), or, without clips,
-// taken so that flexing brings the forearm forward. Throws InputError when joints are missing.
-ArmChain find_arm(const Skeleton& skeleton, Side side, const std::vector<const Motion*>& clips = {});
+// The arm of one side, as the joint map places it. The elbow hinge is estimated from the clips'
+// elbow rotations (their mean axis), or, without clips, taken so that flexing brings the
+// forearm forward.
+ArmChain arm_chain(const Skeleton& skeleton, const JointMap& joints, Side side,
+                   const std::vector<const Motion*>& clips = {});
 
 enum class IkStatus { Ok, Unreachable, JointLimit, Collision };
 const char* ik_status_name(IkStatus s);

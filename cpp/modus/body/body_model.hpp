@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "modus/body/joint_map.hpp"
 #include "modus/motion/skeleton.hpp"
 
 namespace modus {
@@ -19,7 +20,7 @@ struct BodyModel {
 
 // Capsules for every bone longer than 2 cm: the torso and head thick, limbs thinner, in
 // proportion to the bone's length. Fingers and other short bones are covered by their parent.
-BodyModel make_body_model(const Skeleton& skeleton);
+BodyModel make_body_model(const Skeleton& skeleton, const JointMap& joints);
 
 // Endpoints of a capsule in world space, from world joint positions and rotations.
 void capsule_endpoints(const Skeleton& skeleton, const Capsule& c, const Vec3* world_positions,

@@ -1,20 +1,12 @@
 #include "modus/body/self_collision.hpp"
 
 #include <algorithm>
-#include <string>
 
 namespace modus {
 
-std::vector<CapsulePair> self_collision_pairs(const Skeleton& s, const BodyModel& body) {
-  // The arms start at their upper-arm joints (named *Arm, *UpperArm, ...).
-  std::vector<int> arm_roots;
-  for (int j = 0; j < s.size(); ++j) {
-    const std::string n = lowercase(s.joints[j].name);
-    if ((n.size() >= 3 && n.compare(n.size() - 3, 3, "arm") == 0 && n.find("fore") == std::string::npos &&
-         n.find("lower") == std::string::npos) ||
-        n.find("upperarm") != std::string::npos)
-      arm_roots.push_back(j);
-  }
+std::vector<CapsulePair> self_collision_pairs(const Skeleton& s, const JointMap& joints, const BodyModel& body) {
+  // The arms start at their upper-arm joints.
+  const int arm_roots[2] = {joints.limbs(Side::Left).shoulder, joints.limbs(Side::Right).shoulder};
   auto arm_of = [&](const Capsule& c) {
     for (int r : arm_roots)
       if (on_chain(s, c.joint_a, r)) return r;
@@ -27,10 +19,8 @@ std::vector<CapsulePair> self_collision_pairs(const Skeleton& s, const BodyModel
     for (size_t b = 0; b < body.capsules.size(); ++b) {
       const Capsule& cb = body.capsules[b];
       if (arm_of(cb) >= 0 || cb.to_end_site) continue;  // arms against arms, and the head: left out
-      const std::string parent = s.joints[cb.joint_a].name;
-      const bool torso = name_has(parent, {"spine", "back", "chest", "hips", "pelvis", "abdomen"});
-      const bool leg = name_has(parent, {"upleg", "thigh", "upperleg", "leg", "knee", "calf"});
-      if (!torso && !leg) continue;
+      const BodyPart part = joints.part(cb.joint_a);
+      if (part != BodyPart::Torso && part != BodyPart::Thigh && part != BodyPart::Shin) continue;
       if (ca.joint_a == cb.joint_b || ca.joint_b == cb.joint_a || ca.joint_a == cb.joint_a) continue;
       pairs.push_back({static_cast<int>(a), static_cast<int>(b)});
     }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "modus/body/body_model.hpp"
+#include "modus/body/joint_map.hpp"
 #include "modus/motion/skeleton.hpp"
 
 namespace modus {
@@ -15,7 +16,7 @@ struct CapsulePair {
 
 // Arm capsules (from the shoulder joint down) against torso and leg capsules; pairs that share a
 // joint, or meet at the shoulder, are left out.
-std::vector<CapsulePair> self_collision_pairs(const Skeleton& skeleton, const BodyModel& body);
+std::vector<CapsulePair> self_collision_pairs(const Skeleton& skeleton, const JointMap& joints, const BodyModel& body);
 
 // Closest distance between segments ab and cd.
 double segment_distance(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);

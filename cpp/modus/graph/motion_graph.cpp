@@ -114,12 +114,13 @@ std::vector<int> largest_strong_component(const std::vector<std::vector<int>>& a
   return out;
 }
 
-MotionGraph build_motion_graph(const Database& db, const BodyModel& body, const GraphParams& params) {
+MotionGraph build_motion_graph(const Database& db, const BodyModel& body, const FootJoints& feet,
+                               const GraphParams& params) {
   if (db.clips.empty()) throw InputError("database", 0, "no clips to build a motion graph from");
   MotionGraph g;
   g.params = params;
   g.fps = db.fps;
-  g.feet = find_foot_joints(db.skeleton);
+  g.feet = feet;
 
   // Features: every foot landing of every clip.
   struct Feature {

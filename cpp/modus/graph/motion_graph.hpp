@@ -81,9 +81,11 @@ struct MotionGraph {
   double fps = 60.0;  // of the database's clips
 };
 
-// Builds the graph and prunes it to its largest strongly connected component. Throws
-// InputError when the database gives no such component (too little data, no landings).
-MotionGraph build_motion_graph(const Database& db, const BodyModel& body, const GraphParams& params);
+// Builds the graph, its features the landings of `feet`, and prunes it to its largest strongly
+// connected component. Throws InputError when the database gives no such component (too
+// little data, no landings).
+MotionGraph build_motion_graph(const Database& db, const BodyModel& body, const FootJoints& feet,
+                               const GraphParams& params);
 
 // The start node (the phase of the gait) a seed picks.
 int start_node_for_seed(const MotionGraph& graph, uint64_t seed);

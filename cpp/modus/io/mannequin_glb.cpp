@@ -1,6 +1,5 @@
 #include "modus/io/mannequin_glb.hpp"
 
-#include <cctype>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -14,17 +13,11 @@ struct MeshData {
   std::vector<uint32_t> indices;
 };
 
-// Left limbs warm, right limbs cool, the trunk grey. "LeftArm", "l_arm" and "LHipJoint" are
-// left; "LowerBack" is not (a one-letter side prefix must be followed by a capital or '_').
-Vec3 side_color(const std::string& name) {
-  const std::string n = lowercase(name);
-  auto prefixed = [&](char side) {
-    return name.size() > 1 && std::tolower(static_cast<unsigned char>(name[0])) == side &&
-           (std::isupper(static_cast<unsigned char>(name[1])) || name[1] == '_');
-  };
-  if (n.find("left") != std::string::npos || prefixed('l')) return {0.93, 0.55, 0.30};
-  if (n.find("right") != std::string::npos || prefixed('r')) return {0.30, 0.62, 0.80};
-  return {0.82, 0.83, 0.86};
+// Left limbs warm, right limbs cool, the trunk grey.
+Vec3 side_color(const JointMap& joints, int joint) {
+  Side side;
+  if (!joints.sided(joint, side)) return {0.82, 0.83, 0.86};
+  return side == Side::Left ? Vec3(0.93, 0.55, 0.30) : Vec3(0.30, 0.62, 0.80);
 }
 
 // A capsule from a to b of radius r, every vertex bound to `joint`.
@@ -85,7 +78,7 @@ void put_u32(std::vector<uint8_t>& out, uint32_t v) {
 
 }  // namespace
 
-std::vector<uint8_t> make_mannequin_glb(const Skeleton& s, const BodyModel& body) {
+std::vector<uint8_t> make_mannequin_glb(const Skeleton& s, const JointMap& joints, const BodyModel& body) {
   const int J = s.size();
   std::vector<Vec3> rest(J);
   std::vector<Quat> rest_rot(J, Quat::Identity());
@@ -95,7 +88,7 @@ std::vector<uint8_t> make_mannequin_glb(const Skeleton& s, const BodyModel& body
   for (const Capsule& c : body.capsules) {
     Vec3 a, b;
     capsule_endpoints(s, c, rest.data(), rest_rot.data(), a, b);
-    add_capsule(mesh, a, b, c.radius, c.joint_a, side_color(s.joints[c.to_end_site ? c.joint_a : c.joint_b].name));
+    add_capsule(mesh, a, b, c.radius, c.joint_a, side_color(joints, c.to_end_site ? c.joint_a : c.joint_b));
   }
   std::vector<float> ibm;
   for (int j = 0; j < J; ++j) {

@@ -3,23 +3,8 @@
 #include <algorithm>
 #include <limits>
 
-#include "modus/core/input_error.hpp"
-
 namespace modus {
 namespace {
-
-int find_side_joint(const Skeleton& s, bool left, const char* part) {
-  const char* side_words[2][3] = {{"left", "l_", "l"}, {"right", "r_", "r"}};
-  for (const char* w : side_words[left ? 0 : 1]) {
-    // A one-letter prefix must start the name ("LFoot"); a word may stand anywhere.
-    for (int i = 0; i < s.size(); ++i) {
-      const std::string lower = lowercase(s.joints[i].name);
-      if (lower.find(part) == std::string::npos) continue;
-      if (std::string(w).size() == 1 ? lower.rfind(w, 0) == 0 : lower.find(w) != std::string::npos) return i;
-    }
-  }
-  return -1;
-}
 
 // Runs of true in `on` after filling short gaps and dropping short runs.
 std::vector<std::pair<int, int>> clean_runs(std::vector<char> on, int max_gap, int min_run) {
@@ -49,20 +34,6 @@ std::vector<std::pair<int, int>> clean_runs(std::vector<char> on, int max_gap, i
 }
 
 }  // namespace
-
-FootJoints find_foot_joints(const Skeleton& skeleton) {
-  FootJoints f;
-  for (int side = 0; side < 2; ++side) {
-    f.toe[side] = find_side_joint(skeleton, side == 0, "toe");
-    f.heel[side] = find_side_joint(skeleton, side == 0, "foot");
-    if (f.heel[side] < 0 && f.toe[side] >= 0) f.heel[side] = skeleton.joints[f.toe[side]].parent;
-    if (f.heel[side] < 0 || f.toe[side] < 0)
-      throw InputError("skeleton", 0,
-                       std::string("no ") + (side == 0 ? "left" : "right") +
-                           " foot and toe joints (names containing Left/Right and Foot/Toe) to detect foot plants");
-  }
-  return f;
-}
 
 std::vector<FootPlant> detect_foot_plants(const Skeleton& skeleton, const Motion& motion, const FootJoints& feet,
                                           const PlantParams& params) {

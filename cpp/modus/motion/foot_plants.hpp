@@ -9,14 +9,11 @@
 
 namespace modus {
 
+// The joints foot plants are detected on (the joint map places them).
 struct FootJoints {
   int heel[2] = {-1, -1};  // ankle joints, left and right
   int toe[2] = {-1, -1};
 };
-
-// Finds the ankle and toe joints by name (LeftFoot/LeftToeBase, l_foot, ...). Throws
-// InputError naming what is missing.
-FootJoints find_foot_joints(const Skeleton& skeleton);
 
 struct PlantParams {
   double height_tolerance_m = 0.05;   // above the joint's lowest height in the clip

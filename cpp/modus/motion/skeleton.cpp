@@ -1,6 +1,5 @@
 #include "modus/motion/skeleton.hpp"
 
-#include <cctype>
 #include <vector>
 
 namespace modus {
@@ -29,18 +28,6 @@ void forward_kinematics(const Skeleton& skeleton, const Vec3& root_position, con
       world_rotations[i] = world_rotations[j.parent] * local_rotations[i];
     }
   }
-}
-
-std::string lowercase(std::string name) {
-  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return name;
-}
-
-bool name_has(const std::string& name, std::initializer_list<const char*> words) {
-  const std::string n = lowercase(name);
-  for (const char* w : words)
-    if (n.find(w) != std::string::npos) return true;
-  return false;
 }
 
 bool on_chain(const Skeleton& skeleton, int joint, int ancestor) {

@@ -2,7 +2,6 @@
 // pass computes world transforms.
 #pragma once
 
-#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -30,11 +29,6 @@ struct Skeleton {
 // root position and the local rotations of all joints.
 void forward_kinematics(const Skeleton& skeleton, const Vec3& root_position, const Quat* local_rotations,
                         Vec3* world_positions, Quat* world_rotations = nullptr);
-
-// A joint name in lower case, and whether it holds any of the words (given in lower case): how
-// the core recognises body parts across naming schemes.
-std::string lowercase(std::string name);
-bool name_has(const std::string& name, std::initializer_list<const char*> words);
 
 // True when `joint` is `ancestor` or lies below it.
 bool on_chain(const Skeleton& skeleton, int joint, int ancestor);

@@ -8,13 +8,13 @@
 
 namespace modus {
 
-CollisionReport check_collisions(const Skeleton& s, const BodyModel& body, const Scene& scene, const Motion& motion,
-                                 const std::vector<std::vector<double>>& door_angles) {
+CollisionReport check_collisions(const Skeleton& s, const JointMap& joints, const BodyModel& body, const Scene& scene,
+                                 const Motion& motion, const std::vector<std::vector<double>>& door_angles) {
   CollisionReport report;
   std::vector<Vec3> wp(s.size());
   std::vector<Quat> wr(s.size());
   std::vector<Vec3> points;
-  const std::vector<CapsulePair> pairs = self_collision_pairs(s, body);
+  const std::vector<CapsulePair> pairs = self_collision_pairs(s, joints, body);
   std::vector<Box> obstacles = scene.boxes;
   for (int f = 0; f < motion.frames(); ++f) {
     obstacles.resize(scene.boxes.size());

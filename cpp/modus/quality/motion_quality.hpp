@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "modus/body/body_model.hpp"
+#include "modus/body/joint_map.hpp"
 #include "modus/motion/foot_plants.hpp"
 #include "modus/motion/motion.hpp"
 #include "modus/world/scene.hpp"
@@ -24,8 +25,9 @@ struct CollisionReport {
 // Every frame, every capsule against every box and every door leaf at its angle of the frame
 // (door_angles[door][frame]; doors without a track stay closed), exact segment-to-box
 // distance; and the arms against the body (self_collision_pairs).
-CollisionReport check_collisions(const Skeleton& skeleton, const BodyModel& body, const Scene& scene,
-                                 const Motion& motion, const std::vector<std::vector<double>>& door_angles = {});
+CollisionReport check_collisions(const Skeleton& skeleton, const JointMap& joints, const BodyModel& body,
+                                 const Scene& scene, const Motion& motion,
+                                 const std::vector<std::vector<double>>& door_angles = {});
 
 // Foot sliding: how far the heel and toe joints move over the floor while they are on it (below
 // their lowest height in the database plus a tolerance, at both ends of a frame step). One

@@ -29,7 +29,7 @@ void PlanningSession::clear_clips() {
 }
 
 double PlanningSession::build_graph(const GraphParams& params) {
-  return install_graph([&] { return build_motion_graph(db_, body_, params); });
+  return install_graph([&] { return build_motion_graph(db_, body_, joints_.feet(), params); });
 }
 
 double PlanningSession::load_graph(const std::vector<uint8_t>& bytes, const std::string& source) {
@@ -42,12 +42,13 @@ double PlanningSession::install_graph(MakeGraph make) {
   search_.reset();
   // The body depends on the skeleton alone; a graph that fails to build or load leaves the
   // current one in place.
-  body_ = make_body_model(db_.skeleton);
+  joints_ = JointMap(db_.skeleton);
+  body_ = make_body_model(db_.skeleton, joints_);
   graph_ = make();
   std::vector<const Motion*> motions;
   for (const Clip& c : db_.clips) motions.push_back(&c.motion);
   meter_ = make_foot_slide_meter(db_.skeleton, graph_.feet, motions);
-  manipulation_ = std::make_unique<ManipulationBody>(db_, graph_, body_);
+  manipulation_ = std::make_unique<ManipulationBody>(db_, graph_, joints_, body_);
   has_graph_ = true;
   build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return build_ms_;
@@ -127,7 +128,7 @@ void PlanningSession::finish_plan() {
     if (outcome_.modes.empty() || outcome_.modes.back() != mode) outcome_.modes.push_back(mode);
     outcome_.mode_frames[mode]++;
   }
-  outcome_.collisions = check_collisions(db_.skeleton, body_, scene_, m, outcome_.door_angles);
+  outcome_.collisions = check_collisions(db_.skeleton, joints_, body_, scene_, m, outcome_.door_angles);
   measure_manipulation();
   outcome_.quality = measure_quality(db_.skeleton, meter_, m);
   SlideTally source;

@@ -87,6 +87,7 @@ class PlanningSession {
   const Database& database() const { return db_; }
   const MotionGraph& graph() const { return graph_; }
   const BodyModel& body() const { return body_; }
+  const JointMap& joints() const { return joints_; }
   const ManipulationBody& manipulation_body() const { return *manipulation_; }
   // The manipulation skills' parameters, for the next plans.
   ManipulationParams& manipulation_params() { return manipulation_params_; }
@@ -108,6 +109,7 @@ class PlanningSession {
 
   Database db_;
   MotionGraph graph_;
+  JointMap joints_;
   BodyModel body_;
   FootSlideMeter meter_;
   Scene scene_;

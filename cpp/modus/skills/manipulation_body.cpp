@@ -20,14 +20,15 @@ Quat from_rotation_vector(const Eigen::Vector3d& v) {
 
 }  // namespace
 
-ManipulationBody::ManipulationBody(const Database& db, const MotionGraph& graph, const BodyModel& body)
-    : db_(db), graph_(graph), body_(body) {
+ManipulationBody::ManipulationBody(const Database& db, const MotionGraph& graph, const JointMap& joints,
+                                   const BodyModel& body)
+    : db_(db), graph_(graph), body_(body), spine_(joints.spine()) {
   const Skeleton& s = db.skeleton;
   std::vector<const Motion*> clips;
   for (const Clip& c : db.clips) clips.push_back(&c.motion);
-  const std::vector<CapsulePair> pairs = self_collision_pairs(s, body);
+  const std::vector<CapsulePair> pairs = self_collision_pairs(s, joints, body);
   for (int side = 0; side < 2; ++side) {
-    arms_[side] = find_arm(s, static_cast<Side>(side), clips);
+    arms_[side] = arm_chain(s, joints, static_cast<Side>(side), clips);
     const ArmChain& arm = arms_[side];
     // The grip: along the hand to its first child with a length (the fingers), or 4 cm on.
     grip_[side] = 0.04 * (arm.lower_dir);
@@ -43,9 +44,6 @@ ManipulationBody::ManipulationBody(const Database& db, const MotionGraph& graph,
     for (const CapsulePair& p : pairs)
       if (on_chain(s, body.capsules[p.a].joint_a, arm.shoulder)) self_pairs_[side].push_back(p);
   }
-  // The spine: the clavicle's ancestors below it, above the root.
-  for (int j = s.joints[s.joints[arms_[0].shoulder].parent].parent; j > 0; j = s.joints[j].parent)
-    spine_.insert(spine_.begin(), j);
 }
 
 Motion ManipulationBody::step_base(const PlanStep& step, const GroundPose& step_start) const {

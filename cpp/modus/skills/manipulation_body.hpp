@@ -19,7 +19,7 @@ namespace modus {
 
 class ManipulationBody {
  public:
-  ManipulationBody(const Database& db, const MotionGraph& graph, const BodyModel& body);
+  ManipulationBody(const Database& db, const MotionGraph& graph, const JointMap& joints, const BodyModel& body);
 
   const Skeleton& skeleton() const { return db_.skeleton; }
   const ArmChain& arm(Side side) const { return arms_[static_cast<int>(side)]; }

@@ -25,7 +25,7 @@ std::vector<const Motion*> clips_of(const Database& db) {
 TEST_CASE("arm IK: the default skeleton's arms") {
   const Database& db = test::default_session().database();
   for (Side side : {Side::Left, Side::Right}) {
-    const ArmChain arm = find_arm(db.skeleton, side, clips_of(db));
+    const ArmChain arm = arm_chain(db.skeleton, test::default_session().joints(), side, clips_of(db));
     CHECK(db.skeleton.joints[arm.elbow].name == (side == Side::Left ? "LeftForeArm" : "RightForeArm"));
     CHECK(arm.upper == Approx(0.30).margin(0.02));
     CHECK(arm.lower == Approx(0.21).margin(0.02));
@@ -42,7 +42,7 @@ TEST_CASE("arm IK round trip on 1000 random reachable targets") {
   const int trials = 1000;
   for (int t = 0; t < trials; ++t) {
     const Side side = t % 2 ? Side::Left : Side::Right;
-    const ArmChain arm = find_arm(s, side, clips_of(db));
+    const ArmChain arm = arm_chain(s, test::default_session().joints(), side, clips_of(db));
     // A pose of the database, with a random arm configuration inside the limits.
     const Clip& clip = db.clips[t % db.clips.size()];
     const int frame = rng.below(clip.motion.frames());
@@ -74,7 +74,7 @@ TEST_CASE("arm IK round trip on 1000 random reachable targets") {
 TEST_CASE("arm IK: unreachable targets are reported as such") {
   const Database& db = test::default_session().database();
   const Skeleton& s = db.skeleton;
-  const ArmChain arm = find_arm(s, Side::Right, clips_of(db));
+  const ArmChain arm = arm_chain(s, test::default_session().joints(), Side::Right, clips_of(db));
   const Motion& m = db.clips[0].motion;
   std::vector<Vec3> p(s.size());
   forward_kinematics(s, m.root_positions[0], m.pose(0), p.data());
@@ -92,7 +92,7 @@ TEST_CASE("arm IK: unreachable targets are reported as such") {
 TEST_CASE("arm IK: the swivel search avoids what collides and says so when nothing fits") {
   const Database& db = test::default_session().database();
   const Skeleton& s = db.skeleton;
-  ArmChain arm = find_arm(s, Side::Right, clips_of(db));
+  ArmChain arm = arm_chain(s, test::default_session().joints(), Side::Right, clips_of(db));
   arm.max_wrist_deviation = kPi;  // the hand's orientation is not the point here
   const Motion& m = db.clips[0].motion;
   std::vector<Vec3> p(s.size());

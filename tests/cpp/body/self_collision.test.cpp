@@ -11,7 +11,7 @@ using namespace modus;
 TEST_CASE("self-collision: arms against torso and legs, none in the database's own motion") {
   const PlanningSession& s = test::default_session();
   const Skeleton& sk = s.database().skeleton;
-  const std::vector<CapsulePair> pairs = self_collision_pairs(sk, s.body());
+  const std::vector<CapsulePair> pairs = self_collision_pairs(sk, s.joints(), s.body());
   CHECK(pairs.size() >= 8);
   for (const CapsulePair& p : pairs) {
     const std::string arm = sk.joints[s.body().capsules[p.a].joint_a].name;
@@ -34,7 +34,7 @@ TEST_CASE("self-collision: a forearm folded into the belly is found") {
   const PlanningSession& s = test::default_session();
   const Skeleton& sk = s.database().skeleton;
   const Motion& m = s.database().clips[0].motion;
-  const ArmChain arm = find_arm(sk, Side::Right);
+  const ArmChain arm = arm_chain(sk, s.joints(), Side::Right);
   std::vector<Vec3> wp(sk.size()), points;
   std::vector<Quat> wr(sk.size());
   forward_kinematics(sk, m.root_positions[0], m.pose(0), wp.data(), wr.data());
@@ -46,7 +46,7 @@ TEST_CASE("self-collision: a forearm folded into the belly is found") {
   set_arm_pose(arm, ik, pose.data());
   forward_kinematics(sk, m.root_positions[0], pose.data(), wp.data(), wr.data());
   capsule_points(sk, s.body(), wp.data(), wr.data(), points);
-  CHECK(self_collision(s.body(), self_collision_pairs(sk, s.body()), points) >= 0);
+  CHECK(self_collision(s.body(), self_collision_pairs(sk, s.joints(), s.body()), points) >= 0);
 }
 
 TEST_CASE("segment distance agrees with sampling") {

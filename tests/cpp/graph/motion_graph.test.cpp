@@ -32,7 +32,7 @@ std::vector<char> reachable(const MotionGraph& g, bool reverse) {
 
 TEST_CASE("foot plants alternate at a walking cadence on every default clip") {
   const PlanningSession& s = test::default_session();
-  const FootJoints feet = find_foot_joints(s.database().skeleton);
+  const FootJoints feet = s.joints().feet();
   for (const Clip& clip : s.database().clips) {
     INFO(clip.name);
     const auto plants = detect_foot_plants(s.database().skeleton, clip.motion, feet, {});

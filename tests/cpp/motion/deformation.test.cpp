@@ -73,6 +73,6 @@ TEST_CASE("deformation: a tight threshold rejects more") {
   const PlanningSession& s = test::default_session();
   GraphParams tight = s.graph().params;
   tight.deformation_quality_max_m2 = 1e-5;
-  const MotionGraph g = build_motion_graph(s.database(), s.body(), tight);
+  const MotionGraph g = build_motion_graph(s.database(), s.body(), s.joints().feet(), tight);
   CHECK(g.stats.deformations_rejected > s.graph().stats.deformations_rejected);
 }

@@ -69,7 +69,8 @@ TEST_CASE("the per-frame collision check sees a box put in the way") {
   b.name = "probe";
   Scene blocked = open;
   blocked.boxes.push_back(b);
-  const CollisionReport r = check_collisions(s.database().skeleton, s.body(), blocked, o.synthesized.motion);
+  const CollisionReport r =
+      check_collisions(s.database().skeleton, s.joints(), s.body(), blocked, o.synthesized.motion);
   CHECK(r.frames_in_collision > 10);
   CHECK(r.first_box == "probe");
 }
