@@ -45,17 +45,18 @@ int main(int argc, char** argv) {
   modus_bench::add_default_clips(session, root);
   session.build_graph();
   const std::string scene_path = root + "/assets/scenes/door.json";
-  const modus::Scene scene = modus::parse_scene_json(modus_bench::read_text(scene_path), scene_path);
+  const modus::Scene scene =
+      modus::read_scene_file(modus_bench::read_text(scene_path), scene_path, session.skills().names()).scene;
   modus::WorldStates worlds(scene);
-  modus::PlanRequest request;
-  request.seed = seed;
-  modus::ManipulationContext ctx(session.manipulation_body(), scene, worlds, request, session.manipulation_params());
-  ctx.set_fps(session.graph().fps);
+  const modus::SkillParams params;
+  modus::Random skill_rng(seed ^ 0x5eedULL);
+  modus::ManipulationContext ctx(modus::SkillContext{session.character(), scene, worlds, params, skill_rng});
+  const modus::MotionGraph& graph = session.character().graph();
 
   modus_bench::ReachSetStats open_stats, blocked_stats;
   std::vector<modus_bench::ReachCase> cases =
-      modus_bench::make_reach_cases(ctx, session.graph(), per_set, false, seed, open_stats);
-  for (auto& c : modus_bench::make_reach_cases(ctx, session.graph(), per_set, true, seed + 1000003, blocked_stats))
+      modus_bench::make_reach_cases(ctx, graph, per_set, false, seed, open_stats);
+  for (auto& c : modus_bench::make_reach_cases(ctx, graph, per_set, true, seed + 1000003, blocked_stats))
     cases.push_back(std::move(c));
 
   // The planners. Ours searches (try_direct off); the budget alone stops it, unless capped at

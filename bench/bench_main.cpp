@@ -8,8 +8,8 @@
 
 #include "bench_support.hpp"
 #include "modus/io/scene_json.hpp"
-#include "modus/io/task_json.hpp"
 #include "modus/session/planning_session.hpp"
+#include "modus/skills/locomotion_skill.hpp"
 
 using modus_bench::median;
 using modus_bench::read_text;
@@ -24,33 +24,31 @@ int main(int argc, char** argv) {
   nlohmann::json out = {{"platform", "native"},
                         {"runs", runs},
                         {"graph_build_ms", median(build)},
-                        {"nodes", session.graph().nodes.size()}};
+                        {"nodes", session.character().graph().nodes.size()}};
   // Plan times over seeds 1..runs: the search alone (plan_ms) and with synthesis and checks.
   auto measure = [&](const char* name, bool deformations, int cull_max) {
     const std::string path = root + "/assets/scenes/" + name + ".json";
     const std::string text = read_text(path);
-    session.set_scene(modus::parse_scene_json(text, path));
-    session.set_task(modus::parse_task_json(text, path, session.skill_names()));
+    const modus::SceneFile file = modus::read_scene_file(text, path, session.skills().names());
+    session.set_scene(file.scene);
+    session.set_task(file.task.value_or(modus::locomotion_task()));
     std::vector<double> times, search, expansions;
     int solved = 0;
     {  // one untimed plan first, as bench/run.mjs does for WebAssembly (caches warm alike)
       modus::PlanRequest r;
-      r.goal_x = session.scene().goal_x;
-      r.goal_z = session.scene().goal_z;
+      r.query = file.query;
       r.seed = static_cast<uint64_t>(runs + 1);
       session.plan(r);
     }
     for (int seed = 1; seed <= runs; ++seed) {
       modus::PlanRequest r;
-      r.goal_x = session.scene().goal_x;
-      r.goal_z = session.scene().goal_z;
-      r.goal_radius = session.scene().goal_radius;
+      r.query = file.query;
       r.seed = static_cast<uint64_t>(seed);
-      r.use_deformations = deformations;
-      r.cull_max_nodes = cull_max;
-      r.time_limit_s = 60.0;
+      r.skills.locomotion.use_deformations = deformations;
+      r.search.cull_max_nodes = cull_max;
+      r.budget.time_limit_s = 60.0;
       const auto t0 = std::chrono::steady_clock::now();
-      const modus::PlanOutcome& o = session.plan(r);
+      const modus::PlanReport& o = session.plan(r);
       times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
       solved += o.result.success && o.collisions.frames_in_collision == 0;
       search.push_back(o.result.plan_ms);
@@ -61,7 +59,7 @@ int main(int argc, char** argv) {
                           {"expansions", median(expansions)},
                           {"success_rate", static_cast<double>(solved) / runs}};
   };
-  const int cull_default = modus::PlanRequest{}.cull_max_nodes;
+  const int cull_default = modus::SearchParams{}.cull_max_nodes;
   for (const char* name : {"corridor", "obstacles", "narrow", "door", "door_obstacles"}) {
     const nlohmann::json m = measure(name, true, cull_default);
     out["plan_ms"][name] = m["plan_ms"];

@@ -6,6 +6,7 @@
 #include "modus/core/math.hpp"
 #include "modus/core/random.hpp"
 #include "modus/planner/timed_rrt.hpp"
+#include "modus/synthesis/motion_synthesis.hpp"
 
 namespace modus_bench {
 namespace {
@@ -26,7 +27,7 @@ GroundPose pose_near(const Vec3& handle, modus::Random& rng) {
 }
 
 // A graph edge's step placed so that its last frame stands at `end`.
-std::shared_ptr<const modus::Motion> step_ending_at(const modus::ManipulationBody& body,
+std::shared_ptr<const modus::Motion> step_ending_at(const modus::ManipulationContext& ctx,
                                                     const modus::MotionGraph& graph, int edge, const GroundPose& end) {
   const modus::Segment& segment = graph.segments[graph.edges[edge].segment];
   modus::PlanStep step;
@@ -34,7 +35,7 @@ std::shared_ptr<const modus::Motion> step_ending_at(const modus::ManipulationBod
   step.frames = segment.last_frame - segment.first_frame;
   auto place = [&](const GroundPose& from) {
     step.origin = from.compose(graph.edges[edge].entry);
-    return body.step_base(step, from);
+    return ctx.step_base(step, from);
   };
   const GroundPose local_end = place(GroundPose{}).ground(step.frames);
   const GroundPose from = end.compose(local_end.relative(GroundPose{}));
@@ -45,8 +46,9 @@ std::shared_ptr<const modus::Motion> step_ending_at(const modus::ManipulationBod
 std::vector<modus::Side> sides_by_nearness(const modus::ManipulationBody& body, const modus::Motion& m,
                                            const Vec3& handle) {
   std::vector<Vec3> wp(body.skeleton().size());
+  std::vector<modus::Quat> wr(body.skeleton().size());
   const int n = m.frames() - 1;
-  modus::forward_kinematics(body.skeleton(), m.root_positions[n], m.pose(n), wp.data());
+  modus::forward_kinematics(body.skeleton(), m.root_positions[n], m.pose(n), wp.data(), wr.data());
   const double left = (wp[body.arm(modus::Side::Left).shoulder] - handle).norm();
   const double right = (wp[body.arm(modus::Side::Right).shoulder] - handle).norm();
   if (left < right) return {modus::Side::Left, modus::Side::Right};
@@ -113,9 +115,10 @@ std::vector<ReachCase> make_reach_cases(modus::ManipulationContext& ctx, const m
     const GroundPose pose = pose_near(handle, rng);
     if (c.base_kind == "hold") {
       const int node = rng.below(static_cast<int>(graph.nodes.size()));
-      c.base = std::make_shared<const modus::Motion>(body.hold_base(node, pose, 40 + rng.below(31)));
+      c.base = std::make_shared<const modus::Motion>(
+          modus::hold_base(ctx.character.database(), graph, node, pose, 40 + rng.below(31)));
     } else {
-      c.base = step_ending_at(body, graph, rng.below(static_cast<int>(graph.edges.size())), pose);
+      c.base = step_ending_at(ctx, graph, rng.below(static_cast<int>(graph.edges.size())), pose);
     }
     c.frames = c.base->frames() - 1;
     c.pose = c.base->ground(c.frames);

@@ -1,6 +1,7 @@
-// embind bindings: a thin shell over PlanningSession. Every call returns strings (JSON or an
-// error message) instead of throwing, because an exception escaping into JS is only a number
-// with Emscripten 3.1.6. Types for JS callers are in modus.d.ts.
+// embind bindings: a thin shell over PlanningSession. One convention for every call that can
+// fail: it returns JSON text, an object with "error" (the message) when it failed, because an
+// exception escaping into JS is only a number with Emscripten 3.1.6. Types for JS callers are
+// in modus.d.ts.
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
 
@@ -10,131 +11,126 @@
 #include <string>
 #include <vector>
 
-#include "modus/core/input_error.hpp"
 #include "modus/io/mannequin_glb.hpp"
+#include "modus/io/report_json.hpp"
+#include "modus/io/scene_geometry_json.hpp"
 #include "modus/io/scene_json.hpp"
-#include "modus/io/task_json.hpp"
 #include "modus/session/planning_session.hpp"
-#include "modus/session/report_json.hpp"
+#include "modus/skills/locomotion_skill.hpp"
 #include "modus/viz/graph_plots.hpp"
 
 namespace {
 
 using emscripten::val;
+using nlohmann::json;
 
-std::string error_json(const std::string& message) { return nlohmann::json{{"error", message}}.dump(); }
+// The call's JSON, or {"error": what it threw}.
+template <class Call>
+std::string reply(Call call) {
+  try {
+    return call().dump();
+  } catch (const std::exception& e) {
+    return json{{"error", e.what()}}.dump();
+  }
+}
 
 class Planner {
  public:
   std::string addClip(const std::string& name, const std::string& bvh, const std::string& label, int first, int last) {
-    try {
+    return reply([&] {
       modus::ImportOptions options;
-      options.unit_m = 0.0;
       options.first_frame = first;
       options.last_frame = last;
       session_.add_clip(name, label, bvh, options);
-      return "";
-    } catch (const std::exception& e) {
-      return e.what();
-    }
+      return json::object();
+    });
   }
   void clearClips() { session_.clear_clips(); }
   std::string buildGraph() {
-    try {
+    return reply([&] {
       session_.build_graph();
       body_glb_.clear();
-      return modus::graph_summary_json(session_).dump();
-    } catch (const std::exception& e) {
-      return error_json(e.what());
-    }
+      return modus::graph_summary_json(session_.character());
+    });
   }
   // A graph file made by `modus graph --out` for the clips added so far: no rebuilding.
   std::string loadGraph(const std::string& bytes) {
-    try {
+    return reply([&] {
       session_.load_graph(std::vector<uint8_t>(bytes.begin(), bytes.end()), "graph file");
       body_glb_.clear();
-      return modus::graph_summary_json(session_).dump();
-    } catch (const std::exception& e) {
-      return error_json(e.what());
-    }
+      return modus::graph_summary_json(session_.character());
+    });
   }
   // {"deformation_fan", "foot_drift", "graph"}: SVG pictures of the graph.
   std::string graphPlots() const {
-    if (!session_.has_graph()) return error_json("no motion graph yet");
-    const modus::GraphPlots p = modus::make_graph_plots(session_.database(), session_.graph());
-    return nlohmann::json{{"deformation_fan", p.deformation_fan}, {"foot_drift", p.foot_drift}, {"graph", p.graph}}
-        .dump();
+    return reply([&] {
+      const modus::CharacterLibrary& c = session_.character();
+      const modus::GraphPlots p = modus::make_graph_plots(c.database(), c.graph());
+      return json{{"deformation_fan", p.deformation_fan}, {"foot_drift", p.foot_drift}, {"graph", p.graph}};
+    });
   }
-  std::string setScene(const std::string& json) {
-    try {
-      session_.set_scene(modus::parse_scene_json(json, "scene"));
-      session_.set_task(modus::parse_task_json(json, "scene", session_.skill_names()));
-      return "";
-    } catch (const std::exception& e) {
-      return e.what();
-    }
+  // The scene, its task and its start and goal for the following plans; answers with the scene
+  // as the planner tests it (boxes, walls and doors for drawing) and the task's modes.
+  std::string setScene(const std::string& text) {
+    return reply([&] {
+      modus::SceneFile file = modus::read_scene_file(text, "scene", session_.skills().names());
+      session_.set_scene(file.scene);
+      session_.set_task(file.task.value_or(modus::locomotion_task()));
+      query_ = file.query;
+      return json{{"geometry", modus::scene_geometry_json(file.scene)}, {"modes", session_.task().modes}};
+    });
   }
   std::string plan(double goal_x, double goal_z, double seed, double time_limit_s) {
-    const std::string started = planBegin(goal_x, goal_z, seed, time_limit_s);
-    if (!started.empty()) return started;
-    try {
+    return reply([&] {
+      begin(goal_x, goal_z, seed, time_limit_s);
       session_.continue_plan(std::numeric_limits<double>::infinity());
       copy_motion();
-      return modus::plan_summary_json(session_).dump();
-    } catch (const std::exception& e) {
-      return error_json(e.what());
-    }
+      return modus::plan_summary_json(session_.last_plan());
+    });
   }
   // Sliced planning, so that the worker can take a Cancel between slices: begin, then call
   // planContinue(sliceMs) until its JSON has "done": true (then it is the plan summary).
   std::string planBegin(double goal_x, double goal_z, double seed, double time_limit_s) {
-    try {
-      modus::PlanRequest request;
-      request.goal_x = goal_x;
-      request.goal_z = goal_z;
-      request.goal_radius = session_.scene().goal_radius;
-      request.seed = static_cast<uint64_t>(seed);
-      request.time_limit_s = time_limit_s;
-      session_.begin_plan(request);
-      return "";
-    } catch (const std::exception& e) {
-      return error_json(e.what());
-    }
+    return reply([&] {
+      begin(goal_x, goal_z, seed, time_limit_s);
+      return json::object();
+    });
   }
   std::string planContinue(double slice_ms) {
-    try {
-      if (!session_.planning()) return error_json("no plan under way: call planBegin first");
+    return reply([&] {
+      if (!session_.planning()) throw std::logic_error("no plan under way: call planBegin first");
       if (!session_.continue_plan(slice_ms)) {
         const modus::PlanProgress p = session_.plan_progress();
-        return nlohmann::json{{"done", false},
-                              {"expansions", p.expansions},
-                              {"frontier", p.frontier},
-                              {"best_distance_m", modus::round_to(p.best_distance_m, 4)},
-                              {"elapsed_ms", modus::round_to(p.elapsed_ms, 1)},
-                              {"solutions", p.solutions}}
-            .dump();
+        return json{{"done", false},
+                    {"expansions", p.expansions},
+                    {"frontier", p.frontier},
+                    {"best_distance_m", modus::round_to(p.best_distance_m, 4)},
+                    {"elapsed_ms", modus::round_to(p.elapsed_ms, 1)},
+                    {"solutions", p.solutions}};
       }
       copy_motion();
-      nlohmann::json summary = modus::plan_summary_json(session_);
+      json summary = modus::plan_summary_json(session_.last_plan());
       summary["done"] = true;
-      return summary.dump();
-    } catch (const std::exception& e) {
-      return error_json(e.what());
-    }
+      return summary;
+    });
   }
   void planCancel() { session_.cancel_plan(); }
   // The last plan's search tree (paper Figure 3), JSON as `modus plan --tree-out` writes.
-  std::string searchTree() const { return modus::search_tree_json(session_).dump(); }
-  std::string skeletonJson() const {
-    nlohmann::json joints = nlohmann::json::array();
-    for (const modus::Joint& j : session_.database().skeleton.joints)
-      joints.push_back(
-          {{"name", j.name}, {"parent", j.parent}, {"offset", {j.offset.x(), j.offset.y(), j.offset.z()}}});
-    return nlohmann::json{{"joints", joints}}.dump();
+  std::string searchTree() const {
+    return reply([&] { return modus::search_tree_json(session_.last_plan()); });
   }
-  double motionFps() const { return session_.database().fps; }
-  int motionFrames() const { return session_.last_plan().synthesized.motion.frames(); }
-  int motionStride() const { return 3 + 4 * session_.database().skeleton.size(); }
+  std::string skeletonJson() const {
+    return reply([&] {
+      json joints = json::array();
+      for (const modus::Joint& j : session_.character().skeleton().joints)
+        joints.push_back(
+            {{"name", j.name}, {"parent", j.parent}, {"offset", {j.offset.x(), j.offset.y(), j.offset.z()}}});
+      return json{{"joints", joints}};
+    });
+  }
+  double motionFps() const { return session_.has_graph() ? session_.character().fps() : 60.0; }
+  int motionFrames() const { return session_.last_plan().motion.frames(); }
+  int motionStride() const { return 3 + 4 * session_.clips().skeleton.size(); }
   val motionView() const { return val(emscripten::typed_memory_view(motion_.size(), motion_.data())); }
   val pathView() const { return val(emscripten::typed_memory_view(path_.size(), path_.data())); }
   // The scene's objects and the hands in the last plan, one value per frame of its motion.
@@ -147,20 +143,33 @@ class Planner {
   val frameModeView() const { return val(emscripten::typed_memory_view(frame_modes_.size(), frame_modes_.data())); }
   val contactView() const { return val(emscripten::typed_memory_view(contact_.size(), contact_.data())); }
   // JSON array of the mode names that frameModeView() indexes.
-  std::string modeNames() const { return nlohmann::json(mode_names_).dump(); }
+  std::string modeNames() const { return json(mode_names_).dump(); }
   val mannequinGlb() {
-    if (body_glb_.empty() && session_.has_graph())
-      body_glb_ = modus::make_mannequin_glb(session_.database().skeleton, session_.joints(), session_.body());
+    if (body_glb_.empty() && session_.has_graph()) {
+      const modus::CharacterLibrary& c = session_.character();
+      body_glb_ = modus::make_mannequin_glb(c.skeleton(), c.joints(), c.body());
+    }
     return val(emscripten::typed_memory_view(body_glb_.size(), body_glb_.data()));
   }
 
  private:
+  // Starts a plan from the scene file's start to the given goal (the file's goal radius).
+  void begin(double goal_x, double goal_z, double seed, double time_limit_s) {
+    modus::PlanRequest request;
+    request.query = query_;
+    request.query.goal.x = goal_x;
+    request.query.goal.z = goal_z;
+    request.seed = static_cast<uint64_t>(seed);
+    request.budget.time_limit_s = time_limit_s;
+    session_.begin_plan(request);
+  }
+
   // The motion, path, door tracks, modes and hand contact of the last plan, as the page reads them.
   void copy_motion() {
     motion_.clear();
     path_.clear();
-    const modus::PlanOutcome& o = session_.last_plan();
-    const modus::Motion& m = o.synthesized.motion;
+    const modus::PlanReport& o = session_.last_plan();
+    const modus::Motion& m = o.motion;
     for (int f = 0; f < m.frames(); ++f) {
       const modus::Vec3& p = m.root_positions[f];
       motion_.insert(motion_.end(), {float(p.x()), float(p.y()), float(p.z())});
@@ -174,12 +183,13 @@ class Planner {
     for (size_t d = 0; d < o.door_angles.size(); ++d)
       door_angles_[d].assign(o.door_angles[d].begin(), o.door_angles[d].end());
     frame_modes_.assign(o.frame_modes.begin(), o.frame_modes.end());
-    mode_names_ = session_.task().modes;
+    mode_names_ = o.task.modes;
     contact_.clear();
     for (const modus::HandContact& c : o.contact) contact_.push_back(c.door);
   }
 
   modus::PlanningSession session_;
+  modus::PlanQuery query_;  // the scene file's start and goal
   std::vector<float> motion_, path_;
   std::vector<std::vector<float>> door_angles_;  // [door][frame], radians
   std::vector<int32_t> frame_modes_;             // per frame: index into mode_names_

@@ -1,10 +1,51 @@
 // Types of the WebAssembly module built from wasm/bindings.cpp (Emscripten 3.1.6 has no
 // --emit-tsd, so this file is written by hand and must follow the bindings).
 //
-// Every method that can fail returns a string: "" (or a JSON object without "error") on
-// success, otherwise an error message / {"error": "..."}; C++ exceptions never escape.
+// Every method that can fail returns JSON text: its result, or {"error": "..."} (ErrorReply)
+// when it failed; C++ exceptions never escape.
 // Views returned by *View() point into the wasm heap: copy them (new Float32Array(view))
 // before the next call into the module, and transfer the copy, never the view.
+
+/** What every method that can fail answers with when it failed. */
+export interface ErrorReply {
+  error: string; // names the file and line, or the field, where the input is wrong
+}
+
+/** A box as the planner tests it; yaw is a three.js rotation.y of its own frame. */
+export interface BoxGeometry {
+  name: string; // "boxes[0]", "walls[1]", a door's "doors[0]"
+  center: [number, number]; // x, z
+  half_size: [number, number]; // along the box's own x and z
+  height: number;
+  yaw: number; // radians
+}
+
+/** A door as the planner tests it: the leaf stands at yaw closed_yaw + opening_turn * angle. */
+export interface DoorGeometry {
+  name: string;
+  width: number;
+  thickness: number;
+  height: number;
+  max_angle: number; // radians
+  handle_depth: number;
+  hinge: [number, number, number];
+  closed_yaw: number;
+  opening_turn: 1 | -1;
+  poses: { angle: number; leaf: BoxGeometry; corners: [number, number][]; handle: [number, number, number] }[];
+}
+
+export interface SceneGeometry {
+  name: string;
+  bounds: { min: [number, number]; max: [number, number] } | null;
+  boxes: BoxGeometry[];
+  doors: DoorGeometry[];
+}
+
+/** setScene's answer. */
+export interface SceneInfo {
+  geometry: SceneGeometry;
+  modes: string[]; // the task's modes
+}
 
 export interface GraphSummary {
   clips: number;
@@ -62,7 +103,7 @@ export interface SkeletonJoint {
 export declare class Planner {
   constructor();
   /** Adds one BVH clip (text). frames [firstFrame, lastFrame] are source-file frame indices;
-   *  -1 for lastFrame means "to the end". Returns "" or an error naming the clip and line. */
+   *  -1 for lastFrame means "to the end". Returns {} or ErrorReply (naming the clip and line). */
   addClip(name: string, bvhText: string, label: string, firstFrame: number, lastFrame: number): string;
   clearClips(): void;
   /** Builds the motion graph from the clips added so far; returns GraphSummary JSON or {"error"}. */
@@ -72,22 +113,24 @@ export declare class Planner {
   loadGraph(bytes: Uint8Array | ArrayBuffer): string;
   /** {"deformation_fan", "foot_drift", "graph"}: SVG documents (text) picturing the graph, or {"error"}. */
   graphPlots(): string;
-  /** Sets the scene (JSON text, format in README). Returns "" or an error naming the field. */
+  /** Sets the scene, its task and its start for the following plans (JSON text, format in
+   *  README). Returns SceneInfo (the scene as the planner tests it, the task's modes) or
+   *  ErrorReply naming the line and field. */
   setScene(sceneJson: string): string;
   /** Plans from the scene's start to (goalX, goalZ) (metres) in one call. Returns PlanSummary JSON
    *  (now also: culled_nodes, frontier_max, skill_calls, solutions, mode_frames, deformed_steps). */
   plan(goalX: number, goalZ: number, seed: number, timeLimitS: number): string;
-  /** Sliced planning: planBegin returns "" or {"error"}; then call planContinue(sliceMs) until
+  /** Sliced planning: planBegin returns {} or ErrorReply; then call planContinue(sliceMs) until
    *  its JSON has done: true (it is then the PlanSummary plus done); before that it is
    *  PlanProgress {done: false, expansions, frontier, best_distance_m, elapsed_ms, solutions}.
    *  planCancel() makes the next planContinue finish with reason "cancelled". */
   planBegin(goalX: number, goalZ: number, seed: number, timeLimitS: number): string;
   planContinue(sliceMs: number): string;
   planCancel(): void;
-  /** The last plan's search tree: {nodes: [{parent, mode, skill, from: [x, z], to: [x, z]}],
+  /** The last plan's search tree: {nodes: [{parent, mode, skill, layered, from: [x, z], to: [x, z]}],
    *  solution_path: [[x, z], ...], solutions}; parent -1 is the start (paper Figure 3). */
   searchTree(): string;
-  /** {"joints": SkeletonJoint[]} of the database skeleton, metres. */
+  /** {"joints": SkeletonJoint[]} of the database skeleton, metres; ErrorReply without a graph. */
   skeletonJson(): string;
   /** Frames per second of the planned motion (60). */
   motionFps(): number;

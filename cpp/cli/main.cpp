@@ -17,10 +17,10 @@
 #include "modus/io/manifest_json.hpp"
 #include "modus/io/mannequin_glb.hpp"
 #include "modus/io/motion_import.hpp"
+#include "modus/io/report_json.hpp"
 #include "modus/io/scene_json.hpp"
-#include "modus/io/task_json.hpp"
 #include "modus/session/planning_session.hpp"
-#include "modus/session/report_json.hpp"
+#include "modus/skills/locomotion_skill.hpp"
 #include "modus/viz/graph_plots.hpp"
 
 #ifndef MODUS_SOURCE_DIR
@@ -88,7 +88,7 @@ void load_database(modus::PlanningSession& session, const Arguments& args, bool 
     }
   }
   if (!quiet)
-    for (const std::string& w : session.database().warnings) std::cerr << "warning: " << w << "\n";
+    for (const std::string& w : session.clips().warnings) std::cerr << "warning: " << w << "\n";
 }
 
 std::vector<uint8_t> read_bytes(const std::string& path) {
@@ -133,8 +133,9 @@ int command_graph(const Arguments& args) {
   modus::PlanningSession session;
   load_database(session, args, false);
   make_graph(session, args);
+  const modus::CharacterLibrary& character = session.character();
   if (args.has("out")) {
-    const auto bytes = modus::save_graph(session.graph(), session.database());
+    const auto bytes = modus::save_graph(character.graph(), character.database());
     write_file(args.value("out", ""), std::string(bytes.begin(), bytes.end()));
   }
   if (args.has("plot")) {
@@ -142,12 +143,12 @@ int command_graph(const Arguments& args) {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw InputError(dir.string(), 0, "cannot create the folder (" + ec.message() + ")");
-    const modus::GraphPlots plots = modus::make_graph_plots(session.database(), session.graph());
+    const modus::GraphPlots plots = modus::make_graph_plots(character.database(), character.graph());
     write_file((dir / "deformation_fan.svg").string(), plots.deformation_fan);
     write_file((dir / "foot_drift.svg").string(), plots.foot_drift);
     write_file((dir / "graph.svg").string(), plots.graph);
   }
-  const nlohmann::json j = modus::graph_summary_json(session);
+  const nlohmann::json j = modus::graph_summary_json(character);
   if (args.has("json")) {
     std::cout << j.dump() << "\n";
   } else {
@@ -162,56 +163,54 @@ int command_graph(const Arguments& args) {
 int command_plan(const Arguments& args) {
   if (args.positional().size() != 1) throw UsageError("plan needs one scene file");
   const std::string scene_path = args.positional()[0];
-  const modus::Scene scene = modus::parse_scene_json(read_file(scene_path), scene_path);
   modus::PlanningSession session;
+  const modus::SceneFile file = modus::read_scene_file(read_file(scene_path), scene_path, session.skills().names());
   load_database(session, args, args.has("json"));
   make_graph(session, args);
-  session.set_scene(scene);
-  session.set_task(modus::parse_task_json(read_file(scene_path), scene_path, session.skill_names()));
+  session.set_scene(file.scene);
+  session.set_task(file.task.value_or(modus::locomotion_task()));
 
   modus::PlanRequest request;
+  request.query = file.query;
   request.seed = static_cast<uint64_t>(args.number("seed", 1, 0, 9e15));
-  request.time_limit_s = args.number("time-limit", 10.0, 0.001, 3600.0);
-  request.goal_x = scene.goal_x;
-  request.goal_z = scene.goal_z;
-  request.goal_radius = scene.goal_radius;
-  request.max_solutions = static_cast<int>(args.number("solutions", 1, 1, 1000));
-  request.use_deformations = !args.has("no-deformations");
-  if (args.has("no-culling")) request.cull_max_nodes = 0;
-  request.cull_max_nodes = static_cast<int>(args.number("cull-max", request.cull_max_nodes, 0, 1e6));
-  request.cull_cell_m = args.number("cull-cell", request.cull_cell_m, 0.05, 100.0);
+  request.budget.time_limit_s = args.number("time-limit", 10.0, 0.001, 3600.0);
+  request.budget.max_solutions = static_cast<int>(args.number("solutions", 1, 1, 1000));
+  request.skills.locomotion.use_deformations = !args.has("no-deformations");
+  modus::SearchParams& search = request.search;
+  if (args.has("no-culling")) search.cull_max_nodes = 0;
+  search.cull_max_nodes = static_cast<int>(args.number("cull-max", search.cull_max_nodes, 0, 1e6));
+  search.cull_cell_m = args.number("cull-cell", search.cull_cell_m, 0.05, 100.0);
   if (args.has("progress"))
-    request.progress = [](const modus::PlanProgress& p) {
+    request.budget.progress = [](const modus::PlanProgress& p) {
       std::fprintf(stderr, "progress: %ld expansions, frontier %ld, %.2f m from the goal, %d solutions, %.0f ms\n",
                    p.expansions, p.frontier, p.best_distance_m, p.solutions, p.elapsed_ms);
     };
   if (args.has("goal")) {
     const std::string g = args.value("goal", "");
     const size_t comma = g.find(',');
-    if (comma == std::string::npos || !modus::cli::parse_double(g.substr(0, comma), request.goal_x) ||
-        !modus::cli::parse_double(g.substr(comma + 1), request.goal_z) || !std::isfinite(request.goal_x) ||
-        !std::isfinite(request.goal_z))
+    modus::Goal& goal = request.query.goal;
+    if (comma == std::string::npos || !modus::cli::parse_double(g.substr(0, comma), goal.x) ||
+        !modus::cli::parse_double(g.substr(comma + 1), goal.z) || !std::isfinite(goal.x) || !std::isfinite(goal.z))
       throw UsageError("--goal takes X,Z in metres, not '" + g + "'");
   }
-  const modus::PlanOutcome& outcome = session.plan(request);
-  const nlohmann::json j = modus::plan_summary_json(session);
+  const modus::PlanReport& report = session.plan(request);
+  const modus::Skeleton& skeleton = session.character().skeleton();
+  const nlohmann::json j = modus::plan_summary_json(report);
 
-  if (args.has("tree-out")) write_file(args.value("tree-out", ""), modus::search_tree_json(session).dump() + "\n");
-  if (outcome.result.success && args.has("out"))
-    write_file(args.value("out", ""), modus::plan_json(session).dump() + "\n");
-  if (outcome.result.success && args.has("bvh-out")) {
-    const modus::BvhFile file = modus::export_bvh(session.database().skeleton, outcome.synthesized.motion);
-    write_file(args.value("bvh-out", ""), modus::write_bvh(file));
-  }
+  if (args.has("tree-out")) write_file(args.value("tree-out", ""), modus::search_tree_json(report).dump() + "\n");
+  if (report.result.success && args.has("out"))
+    write_file(args.value("out", ""), modus::plan_json(report, skeleton).dump() + "\n");
+  if (report.result.success && args.has("bvh-out"))
+    write_file(args.value("bvh-out", ""), modus::write_bvh(modus::export_bvh(skeleton, report.motion)));
   if (args.has("json")) {
     std::cout << j.dump() << "\n";
-  } else if (outcome.result.success) {
+  } else if (report.result.success) {
     std::cout << "solved: " << j["frames"] << " frames (" << j["duration_s"] << " s) in " << j["plan_ms"] << " ms, "
               << j["expansions"] << " expansions; goal error " << j["goal_error_m"] << " m, collisions "
               << j["collisions"] << "\n";
   }
-  if (!outcome.result.success) {
-    std::cerr << "no solution: " << outcome.result.reason << "\n";
+  if (!report.result.success) {
+    std::cerr << "no solution: " << report.result.reason << "\n";
     return 1;
   }
   return 0;
@@ -221,7 +220,7 @@ int command_mannequin(const Arguments& args) {
   if (!args.has("out")) throw UsageError("mannequin needs --out FILE.glb");
   modus::PlanningSession session;
   load_database(session, args, false);
-  const modus::Skeleton& skeleton = session.database().skeleton;
+  const modus::Skeleton& skeleton = session.clips().skeleton;
   const modus::JointMap joints(skeleton);
   const auto glb = modus::make_mannequin_glb(skeleton, joints, modus::make_body_model(skeleton, joints));
   write_file(args.value("out", ""), std::string(glb.begin(), glb.end()));

@@ -1,4 +1,5 @@
-// Shared by the tests: reading files of the repository and the default database.
+// Shared by the tests: reading files of the repository, the default database and its
+// character library, the shipped scenes.
 #pragma once
 
 #include <catch2/catch.hpp>
@@ -11,6 +12,8 @@
 #include "modus/io/manifest_json.hpp"
 #include "modus/io/scene_json.hpp"
 #include "modus/session/planning_session.hpp"
+#include "modus/skills/builtin_skills.hpp"
+#include "modus/skills/locomotion_skill.hpp"
 
 namespace modus::test {
 
@@ -57,9 +60,43 @@ inline PlanningSession& default_session() {
   return *session;
 }
 
-inline Scene load_scene(const std::string& name) {
+// The default database's character library.
+inline const CharacterLibrary& character() { return default_session().character(); }
+
+// A shipped scene file (assets/scenes/NAME.json), its task checked against the built-in skills.
+inline SceneFile load_scene(const std::string& name) {
   const std::string path = repo_path("assets/scenes/" + name + ".json");
-  return parse_scene_json(read_text(path), path);
+  return read_scene_file(read_text(path), path, builtin_skills().names());
 }
+
+// Scene JSON text read as a scene file, its task checked against the built-in skills.
+inline SceneFile parse_scene(const std::string& text, const std::string& source) {
+  return read_scene_file(text, source, builtin_skills().names());
+}
+
+// Puts a scene file's scene and task (locomotion only when it has none) into a session.
+inline void use_scene(PlanningSession& s, const SceneFile& file) {
+  s.set_scene(file.scene);
+  s.set_task(file.task.value_or(locomotion_task()));
+}
+
+// A request for a scene file's own start and goal, with a seed.
+inline PlanRequest request_for(const SceneFile& file, uint64_t seed = 1) {
+  PlanRequest r;
+  r.query = file.query;
+  r.seed = seed;
+  return r;
+}
+
+// What skills made by a test (not by a plan run) need: the world's states, the parameters and
+// the random stream of one plan.
+struct SkillSetup {
+  explicit SkillSetup(const Scene& s, uint64_t seed = 1) : scene(s), worlds(scene), rng(seed ^ 0x5eedULL) {}
+  SkillContext context() { return {character(), scene, worlds, params, rng}; }
+  Scene scene;
+  WorldStates worlds;
+  SkillParams params;
+  Random rng;
+};
 
 }  // namespace modus::test

@@ -19,8 +19,8 @@ async function loadPlanner() {
   const manifest = JSON.parse(readFileSync(path.join(root, 'assets/mocap/cmu69.json'), 'utf8'));
   for (const clip of manifest.clips) {
     const text = readFileSync(path.join(root, manifest.data_dir, clip.file), 'utf8');
-    const error = planner.addClip(clip.file, text, clip.label, clip.first_frame, clip.last_frame);
-    assert.equal(error, '', `addClip ${clip.file}`);
+    assert.deepEqual(JSON.parse(planner.addClip(clip.file, text, clip.label, clip.first_frame, clip.last_frame)), {},
+      `addClip ${clip.file}`);
   }
   const graph = JSON.parse(planner.buildGraph());
   assert.equal(graph.error, undefined, graph.error);
@@ -45,7 +45,7 @@ test('graph summary matches native', async () => {
 function matchNative(planner, scene, seeds, timeLimit, check) {
   const file = path.join(root, 'assets/scenes', `${scene}.json`);
   const sceneJson = readFileSync(file, 'utf8');
-  assert.equal(planner.setScene(sceneJson), '');
+  assert.equal(JSON.parse(planner.setScene(sceneJson)).error, undefined);
   const goal = JSON.parse(sceneJson).goal.position;
   for (const seed of seeds) {
     const wasm = JSON.parse(planner.plan(goal[0], goal[1], seed, timeLimit));
@@ -75,12 +75,18 @@ test('door plans match native: the same plan, the same door figures', async () =
     });
 });
 
+// Every call that can fail answers with JSON: {"error": message} when it failed.
+const errorOf = (text) => JSON.parse(text).error;
+
 test('bad input is reported, not thrown, and the module keeps working', async () => {
   const { planner } = await loadPlanner();
-  assert.match(planner.setScene('{"start": {"position": [0, 0]}'), /invalid JSON/);
-  assert.match(planner.setScene('{"start": {"position": [0, "a"]}, "goal": {"position": [1, 1]}}'), /start\.position\[1\]/);
-  assert.match(planner.addClip('broken.bvh', 'HIERARCHY\nROOT Hips\n{\n', 'x', -1, -1), /broken\.bvh:\d+/);
-  assert.equal(planner.setScene(readFileSync(path.join(root, 'assets/scenes/obstacles.json'), 'utf8')), '');
+  assert.match(errorOf(planner.setScene('{"start": {"position": [0, 0]}')), /scene:1: invalid JSON/);
+  assert.match(errorOf(planner.setScene('{"start": {"position": [0, "a"]}, "goal": {"position": [1, 1]}}')),
+    /start\.position\[1\]/);
+  assert.match(errorOf(planner.addClip('broken.bvh', 'HIERARCHY\nROOT Hips\n{\n', 'x', -1, -1)), /broken\.bvh:\d+/);
+  assert.match(errorOf(planner.planContinue(10)), /no plan under way/);
+  assert.equal(errorOf(planner.setScene(readFileSync(path.join(root, 'assets/scenes/obstacles.json'), 'utf8'))),
+    undefined);
   const inside = JSON.parse(planner.plan(2.6, 2.4, 1, 5));
   assert.equal(inside.success, false);
   assert.match(inside.reason, /inside boxes\[0\]/);
@@ -109,8 +115,8 @@ test('sliced planning reports progress, honours cancel, and exports the search t
   scene.walls = [[[8.2, 8.2], [9.8, 8.2]], [[9.8, 8.2], [9.8, 8.4]], [[9.8, 8.95], [9.8, 9.8]], [[9.8, 9.8], [8.2, 9.8]], [[8.2, 9.8], [8.2, 8.2]]]
     .map(([from, to]) => ({ from, to }));
   scene.bounds = { min: [0, 0], max: [11, 11] };
-  assert.equal(planner.setScene(JSON.stringify(scene)), '');
-  assert.equal(planner.planBegin(9, 9, 1, 60), '');
+  assert.equal(errorOf(planner.setScene(JSON.stringify(scene))), undefined);
+  assert.deepEqual(JSON.parse(planner.planBegin(9, 9, 1, 60)), {});
   let slices = 0;
   let last;
   let cancelledAt = 0;
@@ -131,8 +137,34 @@ test('sliced planning reports progress, honours cancel, and exports the search t
   assert.ok(performance.now() - cancelledAt < 50);
   const tree = JSON.parse(planner.searchTree());
   assert.ok(tree.nodes.length > 100);
-  assert.ok(tree.nodes.every((n) => n.parent >= -1 && n.parent < tree.nodes.length && n.skill === 'locomotion'));
+  assert.ok(tree.nodes.every((n) => n.parent >= -1 && n.parent < tree.nodes.length && n.skill === 'locomotion' &&
+    n.layered === false));
   // The module keeps working after a cancel.
-  assert.equal(planner.setScene(readFileSync(path.join(root, 'assets/scenes/obstacles.json'), 'utf8')), '');
+  assert.equal(errorOf(planner.setScene(readFileSync(path.join(root, 'assets/scenes/obstacles.json'), 'utf8'))),
+    undefined);
   assert.equal(JSON.parse(planner.plan(9, 9, 1, 10)).success, true);
+});
+
+test('setScene answers with the scene as the planner tests it: walls as boxes, doors with their poses', async () => {
+  const { planner } = await loadPlanner();
+  const scene = JSON.parse(readFileSync(path.join(root, 'assets/scenes/door.json'), 'utf8'));
+  const { geometry, modes } = JSON.parse(planner.setScene(JSON.stringify(scene)));
+  assert.deepEqual(modes, scene.task.modes);
+  assert.deepEqual(geometry.boxes.map((b) => b.name), ['walls[0]', 'walls[1]']);
+  // A wall from (0, 4) to (3.35, 4), 0.1 thick: half its length plus half its thickness along x.
+  assert.ok(Math.abs(geometry.boxes[0].half_size[0] - (3.35 / 2 + 0.05)) < 1e-12);
+  const [door] = geometry.doors;
+  assert.equal(door.name, 'doors[0]');
+  assert.equal(door.poses[0].angle, 0);
+  assert.ok(Math.abs(door.poses.at(-1).angle - door.max_angle) < 1e-12);
+  for (const pose of door.poses) {
+    // The leaf turns about the hinge by the angle, as opening_turn says.
+    const yaw = door.closed_yaw + door.opening_turn * pose.angle;
+    assert.ok(Math.abs(Math.atan2(Math.sin(pose.leaf.yaw - yaw), Math.cos(pose.leaf.yaw - yaw))) < 1e-9);
+    const [hx, , hz] = door.hinge;
+    const centre = [hx + (door.width / 2) * Math.cos(yaw), hz - (door.width / 2) * Math.sin(yaw)];
+    assert.ok(Math.hypot(pose.leaf.center[0] - centre[0], pose.leaf.center[1] - centre[1]) < 1e-9);
+    assert.equal(pose.corners.length, 4);
+    assert.ok(Math.abs(pose.handle[1] - scene.doors[0].handle_height) < 1e-12);
+  }
 });

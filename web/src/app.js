@@ -318,11 +318,13 @@ export class ModusApp {
 
   /** Sends the scene to the planner, then shows it. @param {object} scene @param {string} name */
   async _showScene(scene, name) {
-    await this.client.setScene(scene);
+    const { geometry } = await this.client.setScene(scene);
     this.scene = scene;
+    /** The scene as the planner tests it (what the page draws). */
+    this.sceneGeometry = geometry;
     this.sceneName = name;
     this._clearMotion();
-    this.sceneView.build(scene);
+    this.sceneView.build(scene, geometry);
     this.panel.setScenes(this.sceneNames, name);
     const goal = scene.goal?.position ?? scene.start?.position ?? [0, 0];
     this.panel.setGoal(goal[0], goal[1]);

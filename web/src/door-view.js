@@ -1,5 +1,4 @@
 import * as THREE from 'three';
-import { DoorGeometry } from './door-geometry.js';
 
 const COLORS = {
   leaf: 0xc9a47c,
@@ -23,24 +22,26 @@ const LEVER_PAST_GRIP = 0.07;
 /** Segments of the swing arc drawn on the floor. */
 const ARC_SEGMENTS = 48;
 
+const UP = new THREE.Vector3(0, 1, 0);
+
 /**
- * Three.js meshes of one scene door (an entry of the scene's "doors" array): a leaf box with
- * a lever handle on its front face, turning about the hinge (a Group on the hinge axis,
- * rotated about +Y), a frame around the doorway and the leaf's swing arc on the floor.
- * Everything lives in `group`; setAngle() opens the door, and it starts closed.
+ * Three.js meshes of one scene door: a leaf box with a lever handle on its front face, turning
+ * about the hinge (a Group on the hinge axis, rotated about +Y), a frame around the doorway
+ * and the leaf's swing arc on the floor. Everything lives in `group`; setAngle() opens the
+ * door, and it starts closed.
  *
- * Geometry as the core's (DoorGeometry, cpp/modus/door.cpp): at angle a the leaf runs from
- * the hinge along leafDirection(a), the handle's grip is at handlePoint(a).
+ * Drawn from the door as the planner tests it (the core's scene geometry, protocol.js
+ * DoorGeometry): the hinge, the closed leaf's yaw and which way it turns, the handle's grip;
+ * nothing here knows a door's formulas, the leaf only turns about its hinge.
  */
 export class DoorView {
   /**
-   * @param {object} door  The scene's door object.
-   * @param {string} [name]  e.g. "doors[0]", the name the plan summary gives it.
+   * @param {import('./worker/protocol.js').DoorGeometry} door  The planner's door.
    */
-  constructor(door, name = 'door') {
-    this.geometry = new DoorGeometry(door, name);
-    this.name = name;
-    const g = this.geometry;
+  constructor(door) {
+    this.door = door;
+    this.name = door.name;
+    const g = door;
 
     this.group = new THREE.Group();
     this.group.name = 'door';
@@ -55,7 +56,7 @@ export class DoorView {
     /** @type {THREE.Group} */
     this.pivot = new THREE.Group();
     this.pivot.name = 'door-pivot';
-    const [hx, , hz] = g.hingePoint();
+    const [hx, , hz] = g.hinge;
     this.pivot.position.set(hx, 0, hz);
     this.group.add(this.pivot);
 
@@ -89,7 +90,12 @@ export class DoorView {
    */
   setAngle(angle) {
     this.angle = Number.isFinite(angle) ? angle : 0;
-    this.pivot.rotation.y = this.geometry.leafYaw(this.angle);
+    this.pivot.rotation.y = this.leafYaw(this.angle);
+  }
+
+  /** The leaf's rotation.y at an opening angle. @param {number} angle */
+  leafYaw(angle) {
+    return this.door.closed_yaw + this.door.opening_turn * angle;
   }
 
   /**
@@ -99,7 +105,22 @@ export class DoorView {
   measuredAngle() {
     this.leaf.updateWorldMatrix(true, false);
     const along = new THREE.Vector3().setFromMatrixColumn(this.leaf.matrixWorld, 0);
-    return this.geometry.angleOf([along.x, 0, along.z]);
+    const turned = Math.atan2(-along.z, along.x) - this.door.closed_yaw;
+    return this.door.opening_turn * Math.atan2(Math.sin(turned), Math.cos(turned));
+  }
+
+  /**
+   * The leaf mesh's footprint on the floor: its four lower corners, x and z, in the order the
+   * core's DoorGeometry poses list them (the leaf's own -x -z, +x -z, +x +z, -x +z).
+   * @returns {[number, number][]}
+   */
+  footprint() {
+    this.leaf.updateWorldMatrix(true, false);
+    const { width, height, thickness } = this.door;
+    return [[-1, -1], [1, -1], [1, 1], [-1, 1]].map(([sx, sz]) => {
+      const p = new THREE.Vector3(sx * width / 2, -height / 2, sz * thickness / 2).applyMatrix4(this.leaf.matrixWorld);
+      return /** @type {[number, number]} */ ([p.x, p.z]);
+    });
   }
 
   /** World position of the handle's grip point. @returns {[number, number, number]} */
@@ -110,38 +131,49 @@ export class DoorView {
   }
 
   /**
+   * Where the planner's grip is in the pivot's frame (the closed leaf's: +X along the leaf
+   * from the hinge, +Y up). @returns {THREE.Vector3}
+   */
+  _gripInLeaf() {
+    const [x, y, z] = this.door.poses[0].handle;
+    const [hx, , hz] = this.door.hinge;
+    return new THREE.Vector3(x - hx, y, z - hz).applyAxisAngle(UP, -this.door.closed_yaw);
+  }
+
+  /**
    * A lever handle on the front (face 1) or back (face -1) of the leaf, with an Object3D
    * `door-grip` at its grip point.
    * @param {THREE.Material} material @param {1 | -1} which
    */
   _makeHandle(material, which) {
-    const g = this.geometry;
-    const side = which * g.frontSide(); // local +Z is the front for a left hinge, the back for a right one
+    const g = this.door;
+    const grip = this._gripInLeaf();
+    const side = which * Math.sign(grip.z); // the front face is on the grip's side of the leaf
     const face = side * (g.thickness / 2);
-    const gripX = g.width - g.handleOffset;
+    const gripX = grip.x;
     const stemX = Math.min(gripX + STEM_FROM_GRIP, g.width - ROSE_RADIUS);
     const handle = new THREE.Group();
-    handle.position.set(0, g.handleHeight, 0);
+    handle.position.set(0, grip.y, 0);
 
     // Cylinders are along +Y: turn them to local Z (rose, stem) or X (lever).
     const rose = new THREE.Mesh(new THREE.CylinderGeometry(ROSE_RADIUS, ROSE_RADIUS, ROSE_DEPTH, 24), material);
     rose.rotation.x = Math.PI / 2;
     rose.position.set(stemX, 0, face + side * ROSE_DEPTH / 2);
-    const stem = new THREE.Mesh(new THREE.CylinderGeometry(STEM_RADIUS, STEM_RADIUS, g.handleDepth, 16), material);
+    const stem = new THREE.Mesh(new THREE.CylinderGeometry(STEM_RADIUS, STEM_RADIUS, g.handle_depth, 16), material);
     stem.rotation.x = Math.PI / 2;
-    stem.position.set(stemX, 0, face + side * g.handleDepth / 2);
+    stem.position.set(stemX, 0, face + side * g.handle_depth / 2);
     const leverLength = stemX - gripX + LEVER_PAST_GRIP;
     const lever = new THREE.Mesh(new THREE.CapsuleGeometry(LEVER_RADIUS, leverLength, 4, 12), material);
     lever.rotation.z = Math.PI / 2;
-    lever.position.set(stemX - leverLength / 2, 0, face + side * g.handleDepth);
+    lever.position.set(stemX - leverLength / 2, 0, face + side * g.handle_depth);
     for (const part of [rose, stem, lever]) {
       part.castShadow = true;
       handle.add(part);
     }
-    const grip = new THREE.Object3D();
-    grip.name = 'door-grip';
-    grip.position.set(gripX, 0, face + side * g.handleDepth);
-    handle.add(grip);
+    const gripPoint = new THREE.Object3D();
+    gripPoint.name = 'door-grip';
+    gripPoint.position.set(gripX, 0, which * grip.z);
+    handle.add(gripPoint);
     return handle;
   }
 
@@ -151,11 +183,12 @@ export class DoorView {
    * @param {THREE.Material} material @param {THREE.Material} edgeMaterial
    */
   _makeFrame(material, edgeMaterial) {
-    const g = this.geometry;
+    const g = this.door;
+    const [cx, cz] = g.poses[0].leaf.center; // the closed leaf fills the doorway
     const frame = new THREE.Group();
     frame.name = 'door-frame';
-    frame.position.set(g.center[0], 0, g.center[1]);
-    frame.rotation.y = g.closedYaw(); // local +X along the closed leaf
+    frame.position.set(cx, 0, cz);
+    frame.rotation.y = g.closed_yaw; // local +X along the closed leaf
     const depth = g.thickness + FRAME_DEPTH_EXTRA;
     const top = g.height + FRAME_WIDTH;
     for (const sign of [-1, 1]) {
@@ -171,12 +204,12 @@ export class DoorView {
 
   /** The free edge's path from closed to the widest opening, faint, on the floor. */
   _makeSwingArc() {
-    const g = this.geometry;
-    const hinge = g.hingePoint();
+    const g = this.door;
+    const hinge = g.hinge;
     const points = [new THREE.Vector3(hinge[0], 0.006, hinge[2])];
     for (let i = 0; i <= ARC_SEGMENTS; i++) {
-      const d = g.leafDirection((g.maxAngle * i) / ARC_SEGMENTS);
-      points.push(new THREE.Vector3(hinge[0] + g.width * d[0], 0.006, hinge[2] + g.width * d[2]));
+      const yaw = this.leafYaw((g.max_angle * i) / ARC_SEGMENTS);
+      points.push(new THREE.Vector3(hinge[0] + g.width * Math.cos(yaw), 0.006, hinge[2] - g.width * Math.sin(yaw)));
     }
     points.push(points[0].clone());
     const arc = new THREE.Line(new THREE.BufferGeometry().setFromPoints(points),

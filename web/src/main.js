@@ -24,8 +24,11 @@ const app = new ModusApp({
  *   expansions, frontier, bestDistance, solutions, elapsedMs), oldest first
  * - treeStats: what the search tree view draws ({nodes, solutions, segments, locomotion,
  *   manipulation, branch, visible}); showTree: get / set the "Show search tree" toggle
+ * - sceneGeometry: the scene as the planner tests it (protocol.js SceneGeometry: boxes, walls,
+ *   doors with their hinge, leaf and handle poses): what the page draws
  * - doors: what the door meshes show, per door of the scene ({name, angle, meshAngle: read back
- *   from the leaf mesh, radians; grip: the handle's world position}); closed (0) without a plan
+ *   from the leaf mesh, radians; grip: the handle's world position; footprint: the leaf's
+ *   corners on the floor}); closed (0) without a plan
  * - frame: the plan's frame shown ({frame, frames, mode, contact, door}) or null without a plan
  */
 window.modus = {
@@ -43,6 +46,7 @@ window.modus = {
   get database() { return app.database; },
   get progressLog() { return app.progressLog; },
   get treeStats() { return app.treeStats; },
+  get sceneGeometry() { return app.sceneGeometry ?? null; },
   get doors() { return app.doorStats; },
   get frame() { return app.frameInfo; },
   get showTree() { return app.panel.treeToggle.checked; },

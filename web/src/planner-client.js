@@ -82,9 +82,10 @@ export class PlannerClient {
   }
 
   /**
-   * Sets the scene used by the following plans.
+   * Sets the scene used by the following plans. Resolves with the scene as the planner tests
+   * it (boxes, walls and doors, to draw) and the task's modes.
    * @param {object} scene  Scene object in the assets/scenes/*.json format.
-   * @returns {Promise<void>}
+   * @returns {Promise<import('./worker/protocol.js').SceneInfo>}
    */
   setScene(scene) {
     return this._request(RequestType.SET_SCENE, { scene });

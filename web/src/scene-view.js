@@ -30,9 +30,9 @@ const BRANCH_Y = 0.024;
 const BRANCH_NODE_RADIUS = 0.04;
 
 /**
- * Three.js meshes of one scene (the assets/scenes/*.json format): floor with grid, boxes,
- * walls, doors (DoorView, opened by showDoorFrame), start and goal markers, and the planned
- * ground path. Everything lives in `group`.
+ * Three.js meshes of one scene: floor with grid, boxes, walls and doors (DoorView, opened by
+ * showDoorFrame) as the planner tests them (its scene geometry), the scene file's start and
+ * goal markers, and the planned ground path. Everything lives in `group`.
  *
  * Scene conventions: x, z on the floor (metres), Y up; yaw and heading are rotations
  * about +Y in degrees, 0 facing +Z, positive counter-clockwise seen from above.
@@ -81,44 +81,32 @@ export class SceneView {
 
   /**
    * Replaces the content with this scene's floor, obstacles, doors (closed) and markers.
-   * @param {object} scene  Parsed scene JSON.
+   * @param {object} scene  Parsed scene JSON (its start and goal).
+   * @param {import('./worker/protocol.js').SceneGeometry} geometry  The scene as the planner
+   *   tests it (PlannerClient.setScene): what is drawn.
    */
-  build(scene) {
+  build(scene, geometry) {
     this._disposeContent();
     this.doors = [];
     this.setPath(null);
 
-    const boxes = Array.isArray(scene.boxes) ? scene.boxes : [];
-    const walls = Array.isArray(scene.walls) ? scene.walls : [];
-    const doors = Array.isArray(scene.doors) ? scene.doors : [];
-    this.bounds = floorBounds(scene, boxes, walls, doors);
-    this._addFloor(this.bounds, Boolean(scene.bounds));
+    this.bounds = floorBounds(scene, geometry);
+    this._addFloor(this.bounds, Boolean(geometry.bounds));
 
     const boxMaterial = new THREE.MeshStandardMaterial({ color: COLORS.box, roughness: 0.75 });
-    for (const box of boxes) {
-      const [sx, sz] = box.size;
-      const height = box.height ?? 1;
-      const mesh = this._solid(new THREE.BoxGeometry(sx, height, sz), boxMaterial);
-      mesh.position.set(box.center[0], height / 2, box.center[1]);
-      mesh.rotation.y = (box.yaw_deg ?? 0) * DEG;
-    }
-
     const wallMaterial = new THREE.MeshStandardMaterial({ color: COLORS.wall, roughness: 0.85,
       transparent: true, opacity: 0.78 });
-    for (const wall of walls) {
-      const dx = wall.to[0] - wall.from[0];
-      const dz = wall.to[1] - wall.from[1];
-      const thickness = wall.thickness ?? 0.1;
-      const height = wall.height ?? 2.4;
-      // Lengthen by the thickness so walls meeting at a corner close it.
-      const length = Math.hypot(dx, dz) + thickness;
-      const mesh = this._solid(new THREE.BoxGeometry(length, height, thickness), wallMaterial);
-      mesh.position.set((wall.from[0] + wall.to[0]) / 2, height / 2, (wall.from[1] + wall.to[1]) / 2);
-      mesh.rotation.y = Math.atan2(-dz, dx); // local +X along from → to
+    for (const box of geometry.boxes) {
+      const [hx, hz] = box.half_size;
+      const wall = box.name.startsWith('walls[');
+      const mesh = this._solid(new THREE.BoxGeometry(2 * hx, box.height, 2 * hz), wall ? wallMaterial : boxMaterial);
+      mesh.name = box.name;
+      mesh.position.set(box.center[0], box.height / 2, box.center[1]);
+      mesh.rotation.y = box.yaw;
     }
 
     // Doors stand closed until a plan's tracks open them.
-    this.doors = doors.map((door, i) => new DoorView(door, `doors[${i}]`));
+    this.doors = geometry.doors.map((door) => new DoorView(door));
     for (const door of this.doors) this._content.add(door.group);
 
     if (scene.start?.position) {
@@ -152,12 +140,13 @@ export class SceneView {
 
   /**
    * What the door meshes show: per door its name, the angle set and the angle its leaf mesh
-   * stands at (read back from the mesh), radians, and the handle's grip position.
-   * @returns {{name: string, angle: number, meshAngle: number, grip: number[]}[]}
+   * stands at (read back from the mesh), radians, the handle's grip position and the leaf's
+   * footprint corners.
+   * @returns {{name: string, angle: number, meshAngle: number, grip: number[], footprint: number[][]}[]}
    */
   doorStats() {
     return this.doors.map((door) => ({ name: door.name, angle: door.angle, meshAngle: door.measuredAngle(),
-      grip: door.gripPosition() }));
+      grip: door.gripPosition(), footprint: door.footprint() }));
   }
 
   /** Moves the goal marker. @param {number} x @param {number} z */
@@ -426,19 +415,18 @@ function disposeTree(root) {
 }
 
 /**
- * The floor rectangle: scene.bounds if given, else everything in the scene plus a margin.
+ * The floor rectangle: the scene's bounds if it has them, else everything in it plus a margin.
+ * @param {object} scene  Parsed scene JSON (start and goal).
+ * @param {import('./worker/protocol.js').SceneGeometry} geometry
  * @returns {{min: number[], max: number[]}}
  */
-function floorBounds(scene, boxes, walls, doors) {
-  if (scene.bounds?.min && scene.bounds?.max) {
-    return { min: [...scene.bounds.min], max: [...scene.bounds.max] };
-  }
+function floorBounds(scene, geometry) {
+  if (geometry.bounds) return { min: [...geometry.bounds.min], max: [...geometry.bounds.max] };
   const xs = [];
   const zs = [];
   const add = (p, r = 0) => { xs.push(p[0] - r, p[0] + r); zs.push(p[1] - r, p[1] + r); };
-  for (const wall of walls) { add(wall.from, wall.thickness ?? 0); add(wall.to, wall.thickness ?? 0); }
-  for (const box of boxes) add(box.center, Math.hypot(box.size[0], box.size[1]) / 2);
-  for (const door of doors) if (Array.isArray(door?.center)) add(door.center, door.width ?? 0.9);
+  for (const box of geometry.boxes) add(box.center, Math.hypot(box.half_size[0], box.half_size[1]));
+  for (const door of geometry.doors) add([door.hinge[0], door.hinge[2]], door.width);
   if (scene.start?.position) add(scene.start.position, 0.5);
   if (scene.goal?.position) add(scene.goal.position, 0.5);
   if (xs.length === 0) return { min: [-5, -5], max: [5, 5] };

@@ -16,7 +16,6 @@ import { fileURLToPath } from 'node:url';
 import { preview } from 'vite';
 import { chromium } from 'playwright-core';
 import { pngStats } from './png-stats.mjs';
-import { DoorGeometry } from '../src/door-geometry.js';
 
 const webDir = resolve(dirname(fileURLToPath(import.meta.url)), '..');
 const repoDir = resolve(webDir, '..');
@@ -463,10 +462,11 @@ describe('Modus page in headless Chromium', { timeout: 420_000 }, () => {
     assert.equal(await page.evaluate(() => window.modus.database.graphSource), hasFile ? 'file' : 'built');
   });
 
-  test('door scene: the door stands closed, and turns to its track at every frame, also when scrubbed', async () => {
+  test('door scene: the door stands closed, turns to its track at every frame, also when scrubbed, as the planner has it', async () => {
     await setScene('door');
     const scene = await sceneJson('door');
-    const geometry = new DoorGeometry(scene.doors[0], 'doors[0]');
+    // The door as the planner tests it: the page draws it from this, and must draw it so.
+    const geometry = await page.evaluate(() => window.modus.sceneGeometry.doors[0]);
     const parts = await page.evaluate(() => ['door-leaf', 'door-handle', 'door-frame', 'door-pivot']
       .map((name) => window.modus.app.sceneView.group.getObjectsByProperty('name', name).length));
     assert.deepEqual(parts, [1, 1, 1, 1], 'door meshes (leaf, handle, frame, pivot)');
@@ -476,7 +476,8 @@ describe('Modus page in headless Chromium', { timeout: 420_000 }, () => {
     assert.equal(shown.doors.length, 1);
     assert.equal(shown.doors[0].name, 'doors[0]');
     assertClose(shown.doors[0].meshAngle, 0, 1e-6, 'door angle before a plan');
-    assertClose(shown.doors[0].grip, geometry.handlePoint(0), 1e-6, 'handle grip of the closed door');
+    assertClose(shown.doors[0].grip, geometry.poses[0].handle, 1e-6, 'handle grip of the closed door');
+    assertClose(shown.doors[0].footprint.flat(), geometry.poses[0].corners.flat(), 1e-6, 'closed leaf');
 
     // The scene without its task and with a goal on the start side: a walk, the door stays shut.
     const walk = { ...scene, name: 'door-walk', goal: { position: [1.6, 2.6], radius: 0.3 } };
@@ -494,19 +495,24 @@ describe('Modus page in headless Chromium', { timeout: 420_000 }, () => {
       assert.deepEqual(tracks.doors, [{ name: 'doors[0]', length: tracks.frames, max: 0 }]);
       assert.deepEqual([tracks.modeNames, tracks.modes, tracks.contact], [['locomotion'], [0], [-1]]);
 
-      // A made-up track in place of the planner's (closed → widest over the motion): every
-      // frame scrubbed to shows the door at its angle, the handle where the geometry puts it.
-      const ramp = (f) => (f / (tracks.frames - 1)) * geometry.maxAngle;
-      await page.evaluate((max) => {
+      // A made-up track in place of the planner's, stepping through the angles the planner gave
+      // the door's poses at: every frame scrubbed to shows the leaf and the handle where the
+      // planner has them at that angle.
+      const steps = geometry.poses.length;
+      const poseAt = (f) => Math.min(steps - 1, Math.floor((f * steps) / tracks.frames));
+      await page.evaluate((angles) => {
         const m = window.modus.app.motion;
-        m.doors[0].angles = Float32Array.from({ length: m.frames }, (_, f) => (f / (m.frames - 1)) * max);
-      }, geometry.maxAngle);
+        m.doors[0].angles = Float32Array.from({ length: m.frames },
+          (_, f) => angles[Math.min(angles.length - 1, Math.floor((f * angles.length) / m.frames))]);
+      }, geometry.poses.map((p) => p.angle));
       for (const f of [Math.round(tracks.frames / 3), 0, tracks.frames - 1, Math.round(tracks.frames / 2)]) {
+        const pose = geometry.poses[poseAt(f)];
         await scrubTo(f);
         shown = await shownFrame();
         assert.equal(shown.frame.frame, f, 'frame shown after scrubbing');
-        assertClose(shown.doors[0].meshAngle, ramp(f), 1e-3, `door angle at frame ${f}`);
-        assertClose(shown.doors[0].grip, geometry.handlePoint(ramp(f)), 1e-3, `handle grip at frame ${f}`);
+        assertClose(shown.doors[0].meshAngle, pose.angle, 1e-3, `door angle at frame ${f}`);
+        assertClose(shown.doors[0].grip, pose.handle, 1e-3, `handle grip at frame ${f}`);
+        assertClose(shown.doors[0].footprint.flat(), pose.corners.flat(), 1e-3, `leaf at frame ${f}`);
         assert.equal(shown.modeLabel, 'locomotion');
       }
       assert.equal(await status(), 'ready', 'scrubbing pauses');
@@ -521,7 +527,9 @@ describe('Modus page in headless Chromium', { timeout: 420_000 }, () => {
   test('door: plans through the door; the door turns with the character', async (t) => {
     await setScene('door');
     const scene = await sceneJson('door');
-    const geometry = new DoorGeometry(scene.doors[0], 'doors[0]');
+    const geometry = await page.evaluate(() => window.modus.sceneGeometry.doors[0]);
+    // The grip turns with the leaf about the hinge: as far from the hinge axis as when closed.
+    const fromHinge = (p) => Math.hypot(p[0] - geometry.hinge[0], p[2] - geometry.hinge[2]);
     // The page's seed first: the door planner is still being tuned, so a few seeds are allowed.
     let summary;
     const failures = [];
@@ -574,7 +582,8 @@ describe('Modus page in headless Chromium', { timeout: 420_000 }, () => {
     assert.equal(shown.frame.frame, f);
     assert.equal(shown.frame.mode, 'open');
     assertClose(shown.doors[0].meshAngle, angles[f], 1e-3, `door angle at frame ${f}`);
-    assertClose(shown.doors[0].grip, geometry.handlePoint(angles[f]), 1e-3, `handle grip at frame ${f}`);
+    assertClose(fromHinge(shown.doors[0].grip), fromHinge(geometry.poses[0].handle), 1e-6, `handle grip at frame ${f}`);
+    assertClose(shown.doors[0].grip[1], geometry.poses[0].handle[1], 1e-6, `handle height at frame ${f}`);
     assert.equal(shown.modeLabel, tracks.contact[f] >= 0 ? 'open · hand on handle' : 'open');
     if (tracks.contact[f] >= 0) {
       const hand = await page.evaluate((grip) => {

@@ -121,10 +121,9 @@ ArmIkResult solve_arm_ik_at(const ArmChain& arm, const Vec3& S, const Quat& pare
 }
 
 ArmIkResult solve_arm_ik_search(const Skeleton& s, const ArmChain& arm, const Vec3& root_position, const Quat* pose,
-                                const Vec3& target, const Quat& hand_orientation,
+                                const Vec3& target, const Quat& hand_orientation, std::vector<Quat>& trial,
                                 const std::function<bool(const Quat*)>& collides, double step, double center,
                                 double range) {
-  thread_local std::vector<Quat> trial;  // no allocation per call: this runs per frame in the skills
   trial.assign(pose, pose + s.size());
   Vec3 S;
   Quat parent;

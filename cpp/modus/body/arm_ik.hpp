@@ -52,10 +52,11 @@ ArmIkResult solve_arm_ik_at(const ArmChain& arm, const Vec3& shoulder_position, 
 
 // Tries swivel angles from `center` outward in `step` increments (both ways, up to `range`) and keeps
 // the first within the joint limits for which `collides` (given the whole pose with the arm
-// set) is false. Without a solution the status says what stopped every angle.
+// set) is false. Without a solution the status says what stopped every angle. `scratch` is the
+// caller's buffer for the trial postures (so that a search per frame allocates nothing).
 ArmIkResult solve_arm_ik_search(const Skeleton& skeleton, const ArmChain& arm, const Vec3& root_position,
                                 const Quat* pose, const Vec3& hand_position, const Quat& hand_orientation,
-                                const std::function<bool(const Quat* pose)>& collides = {},
+                                std::vector<Quat>& scratch, const std::function<bool(const Quat* pose)>& collides = {},
                                 double step = deg_to_rad(10.0), double center = 0.0, double range = kPi);
 
 }  // namespace modus

@@ -15,10 +15,11 @@ namespace {
 std::vector<Vec3> window_positions(const Skeleton& s, const Motion& m, int f, int window) {
   std::vector<Vec3> out;
   std::vector<Vec3> p(s.size());
+  std::vector<Quat> r(s.size());
   const GroundFrame origin(m.ground(f));
   for (int k = -window; k <= window; ++k) {
     const int g = std::clamp(f + k, 0, m.frames() - 1);
-    forward_kinematics(s, m.root_positions[g], m.pose(g), p.data());
+    forward_kinematics(s, m.root_positions[g], m.pose(g), p.data(), r.data());
     for (const Vec3& q : p) {
       double lx, lz;
       origin.local(q.x(), q.z(), lx, lz);

@@ -81,8 +81,9 @@ void put_u32(std::vector<uint8_t>& out, uint32_t v) {
 std::vector<uint8_t> make_mannequin_glb(const Skeleton& s, const JointMap& joints, const BodyModel& body) {
   const int J = s.size();
   std::vector<Vec3> rest(J);
-  std::vector<Quat> rest_rot(J, Quat::Identity());
-  forward_kinematics(s, Vec3::Zero(), rest_rot.data(), rest.data());
+  const std::vector<Quat> identity(J, Quat::Identity());
+  std::vector<Quat> rest_rot(J);
+  forward_kinematics(s, Vec3::Zero(), identity.data(), rest.data(), rest_rot.data());
 
   MeshData mesh;
   for (const Capsule& c : body.capsules) {

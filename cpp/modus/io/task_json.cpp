@@ -1,62 +1,50 @@
 #include "modus/io/task_json.hpp"
 
 #include <algorithm>
-#include <nlohmann/json.hpp>
-
-#include "modus/core/input_error.hpp"
 
 namespace modus {
 
-Task parse_task_json(const std::string& text, const std::string& source, const std::vector<std::string>& skills) {
+std::optional<Task> read_task(const JsonFields& scene, const std::vector<std::string>& skills) {
   using nlohmann::json;
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(source, 0, std::string("invalid JSON: ") + e.what());
-  }
-  if (!root.is_object() || !root.contains("task")) return locomotion_task();
-  const json& t = root["task"];
-  auto fail = [&](const std::string& field, const std::string& what) -> void {
-    throw InputError(source, 0, "field 'task." + field + "' " + what);
-  };
-  auto text_of = [&](const json& v, const std::string& field) {
-    if (!v.is_string()) fail(field, "must be a string");
-    return v.get<std::string>();
-  };
-  if (!t.is_object()) fail("", "must be an object");
+  if (!scene.has("task")) return std::nullopt;
+  const JsonFields t = scene.object("task");
+  auto fail = [&](const std::string& field, const std::string& what) { t.fail("task." + field, what); };
   Task task;
-  if (!t.contains("modes") || !t["modes"].is_array() || t["modes"].empty()) fail("modes", "must be a non-empty array");
-  for (size_t i = 0; i < t["modes"].size(); ++i) {
-    const std::string m = text_of(t["modes"][i], "modes[" + std::to_string(i) + "]");
-    if (task.mode_index(m) >= 0) fail("modes[" + std::to_string(i) + "]", "repeats mode '" + m + "'");
+  if (!t.has("modes") || !t.get("modes").is_array() || t.get("modes").empty())
+    fail("modes", "must be a non-empty array");
+  const json& modes = t.get("modes");
+  for (size_t i = 0; i < modes.size(); ++i) {
+    const std::string field = "task.modes[" + std::to_string(i) + "]";
+    const std::string m = t.text_of(modes[i], field);
+    if (task.mode_index(m) >= 0) t.fail(field, "repeats mode '" + m + "'");
     task.modes.push_back(m);
   }
   auto mode = [&](const json& v, const std::string& field) {
-    const int m = task.mode_index(text_of(v, field));
+    const int m = task.mode_index(t.text_of(v, "task." + field));
     if (m < 0) fail(field, "names a mode not in 'task.modes'");
     return m;
   };
-  task.start_mode = t.contains("start_mode") ? mode(t["start_mode"], "start_mode") : 0;
-  task.goal_mode = t.contains("goal_mode") ? mode(t["goal_mode"], "goal_mode") : task.start_mode;
+  task.start_mode = t.has("start_mode") ? mode(t.get("start_mode"), "start_mode") : 0;
+  task.goal_mode = t.has("goal_mode") ? mode(t.get("goal_mode"), "goal_mode") : task.start_mode;
   task.next.assign(task.modes.size(), {});
-  if (!t.contains("next") || !t["next"].is_object()) fail("next", "must be an object: mode -> modes that may follow");
-  for (const auto& [from, list] : t["next"].items()) {
+  if (!t.has("next") || !t.get("next").is_object()) fail("next", "must be an object: mode -> modes that may follow");
+  for (const auto& [from, list] : t.get("next").items()) {
     const int m = task.mode_index(from);
     if (m < 0) fail("next." + from, "is not a mode in 'task.modes'");
     if (!list.is_array()) fail("next." + from, "must be an array of modes");
     for (size_t i = 0; i < list.size(); ++i)
       task.next[m].push_back(mode(list[i], "next." + from + "[" + std::to_string(i) + "]"));
   }
-  if (!t.contains("skills") || !t["skills"].is_array() || t["skills"].empty())
+  if (!t.has("skills") || !t.get("skills").is_array() || t.get("skills").empty())
     fail("skills", "must be a non-empty array");
-  for (size_t i = 0; i < t["skills"].size(); ++i) {
+  const json& list = t.get("skills");
+  for (size_t i = 0; i < list.size(); ++i) {
     const std::string path = "skills[" + std::to_string(i) + "]";
-    const json& k = t["skills"][i];
+    const json& k = list[i];
     if (!k.is_object() || !k.contains("skill") || !k.contains("from") || !k.contains("to"))
       fail(path, "needs 'skill', 'from' (modes) and 'to' (a mode)");
     TaskSkill s;
-    s.skill = text_of(k["skill"], path + ".skill");
+    s.skill = t.text_of(k["skill"], "task." + path + ".skill");
     if (std::find(skills.begin(), skills.end(), s.skill) == skills.end()) {
       std::string known;
       for (const std::string& n : skills) known += (known.empty() ? "" : ", ") + n;

@@ -6,9 +6,10 @@ namespace modus {
 
 std::vector<Vec3> joint_positions(const Skeleton& skeleton, const Motion& motion) {
   std::vector<Vec3> out(static_cast<size_t>(motion.frames()) * motion.joint_count);
+  std::vector<Quat> rotations(motion.joint_count);
   for (int f = 0; f < motion.frames(); ++f)
     forward_kinematics(skeleton, motion.root_positions[f], motion.pose(f),
-                       &out[static_cast<size_t>(f) * motion.joint_count]);
+                       &out[static_cast<size_t>(f) * motion.joint_count], rotations.data());
   return out;
 }
 

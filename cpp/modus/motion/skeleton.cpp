@@ -13,11 +13,6 @@ int Skeleton::find(const std::string& name) const {
 void forward_kinematics(const Skeleton& skeleton, const Vec3& root_position, const Quat* local_rotations,
                         Vec3* world_positions, Quat* world_rotations) {
   const int n = skeleton.size();
-  thread_local std::vector<Quat> scratch;
-  if (!world_rotations) {
-    scratch.resize(n);
-    world_rotations = scratch.data();
-  }
   for (int i = 0; i < n; ++i) {
     const Joint& j = skeleton.joints[i];
     if (j.parent < 0) {

@@ -25,10 +25,10 @@ struct Skeleton {
   int find(const std::string& name) const;
 };
 
-// World positions (and optionally world rotations) of every joint for one pose given by the
-// root position and the local rotations of all joints.
+// World positions and world rotations of every joint for one pose given by the root position
+// and the local rotations of all joints (the caller keeps both buffers: nothing is allocated).
 void forward_kinematics(const Skeleton& skeleton, const Vec3& root_position, const Quat* local_rotations,
-                        Vec3* world_positions, Quat* world_rotations = nullptr);
+                        Vec3* world_positions, Quat* world_rotations);
 
 // True when `joint` is `ancestor` or lies below it.
 bool on_chain(const Skeleton& skeleton, int joint, int ancestor);

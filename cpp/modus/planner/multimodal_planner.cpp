@@ -52,14 +52,11 @@ uint64_t state_key(int mode, int node, uint64_t world, const GroundPose& p, doub
          (static_cast<uint64_t>(iz) << 10) ^ static_cast<uint64_t>(ih) ^ (world * 0x9e3779b97f4a7c15ULL);
 }
 
-// The heuristic's floor keeps this far from every box: no root comes nearer (the torso and
-// the swinging arms stand out further), so gaps the body cannot use read as closed.
-constexpr double kFloorInflate = 0.15;
-
-// Behind doors left open the heuristic's floor keeps half a body's width from every box, so
-// that a gap the body cannot pass reads as closed (and the search does not flood the room in
-// front of a door opened too little).
-constexpr double kSettledInflate = 0.25;
+// The start and the goal are tested for lying inside a box at about hip height; the goal is
+// refused nearer than this to a box (no root stands there), the start only when inside one.
+constexpr double kProbeHeight_m = 0.9;
+constexpr double kGoalClearance_m = 0.15;
+constexpr double kStartClearance_m = 0.1;
 
 // A number for messages: "2.6", "0.25", "10".
 std::string short_number(double v) {
@@ -71,14 +68,14 @@ std::string short_number(double v) {
 // Where the search may go: the scene's bounds, or without them the rectangle around the
 // start, the goal and every box, with room to walk around them; so that an unreachable goal
 // exhausts the search instead of running into the time limit.
-Scene with_search_bounds(const Scene& scene, const PlanRequest& req) {
+Scene with_search_bounds(const Scene& scene, const PlanQuery& q, double room) {
   Scene s = scene;
   if (s.has_bounds) return s;
-  const double room = 2.0;
-  s.min_x = std::min(req.start.x, req.goal_x) - room;
-  s.max_x = std::max(req.start.x, req.goal_x) + room;
-  s.min_z = std::min(req.start.z, req.goal_z) - room;
-  s.max_z = std::max(req.start.z, req.goal_z) + room;
+  const GroundPose& start = q.start.pose;
+  s.min_x = std::min(start.x, q.goal.x) - room;
+  s.max_x = std::max(start.x, q.goal.x) + room;
+  s.min_z = std::min(start.z, q.goal.z) - room;
+  s.max_z = std::max(start.z, q.goal.z) + room;
   for (const Box& b : scene.boxes) {
     const double r = b.bounding_radius() + room;
     s.min_x = std::min(s.min_x, b.center_x - r);
@@ -90,38 +87,57 @@ Scene with_search_bounds(const Scene& scene, const PlanRequest& req) {
   return s;
 }
 
-// A reason the request cannot be planned at all, or "".
-std::string precheck(const Scene& scene, const PlanRequest& req) {
-  const Vec3 goal_point(req.goal_x, 0.9, req.goal_z);
+// A reason the query cannot be planned at all, or "".
+std::string precheck(const Scene& scene, const PlanQuery& q) {
+  const Vec3 goal_point(q.goal.x, kProbeHeight_m, q.goal.z);
+  const Vec3 start_point(q.start.pose.x, kProbeHeight_m, q.start.pose.z);
   for (const Box& b : scene.boxes) {
-    if (b.squared_distance(goal_point) < 0.15 * 0.15)
-      return "the goal (" + short_number(req.goal_x) + ", " + short_number(req.goal_z) + ") is inside " + b.name;
-    if (b.squared_distance({req.start.x, 0.9, req.start.z}) < 0.1 * 0.1)
+    if (b.squared_distance(goal_point) < kGoalClearance_m * kGoalClearance_m)
+      return "the goal (" + short_number(q.goal.x) + ", " + short_number(q.goal.z) + ") is inside " + b.name;
+    if (b.squared_distance(start_point) < kStartClearance_m * kStartClearance_m)
       return "the start position is inside " + b.name;
   }
-  if (!scene.inside_bounds(req.goal_x, req.goal_z, 0.0)) return "the goal is outside the floor bounds";
+  if (!scene.inside_bounds(q.goal.x, q.goal.z, 0.0)) return "the goal is outside the floor bounds";
   return "";
+}
+
+// Where along its root path a partial motion comes closest to the goal: the frame (0 for a
+// partial motion without frames of its own, tested at its end) and the distance.
+void closest_approach(const Expansion& x, const Goal& goal, int& frame, double& distance) {
+  frame = 0;
+  distance = planar_length(x.pose.x - goal.x, x.pose.z - goal.z);
+  if (x.path.frames <= 0) return;
+  const GroundFrame placed(x.path.origin);
+  distance = 1e300;
+  for (int k = 1; k <= x.path.frames; ++k) {
+    double px, pz;
+    x.path.at(placed, k, px, pz);
+    const double d = planar_length(px - goal.x, pz - goal.z);
+    if (d < distance) distance = d, frame = k;
+  }
 }
 
 }  // namespace
 
 struct MultimodalSearch::State {
   using Clock = std::chrono::steady_clock;
-  State(const std::vector<Skill*>& skill_set, const Task& t, const MotionGraph& g, const Scene& given_scene,
-        const PlanRequest& r, const WorldStates* w)
+  State(std::vector<Skill*> skill_set, const Task& t, const Scene& given_scene, const PlanQuery& q, PlanBudget b,
+        SearchParams p, const WorldStates* w)
       : worlds(w),
         task(t),
-        graph(g),
-        req(r),
-        scene(with_search_bounds(given_scene, r)),
-        floor(scene, r.goal_x, r.goal_z, r.floor_cell_m, kFloorInflate),
-        t0(Clock::now()) {
-    for (const TaskSkill& k : task.skills) {
-      auto it = std::find_if(skill_set.begin(), skill_set.end(), [&](Skill* s) { return s->name() == k.skill; });
-      if (it == skill_set.end())
-        throw std::invalid_argument("the task names skill '" + k.skill + "', which is not in the set");
-      skills.push_back(*it);
-    }
+        query(q),
+        budget(std::move(b)),
+        params(p),
+        scene(with_search_bounds(given_scene, q, p.unbounded_room_m)),
+        floor(scene, q.goal.x, q.goal.z, p.floor_cell_m, p.floor_clearance_m),
+        t0(Clock::now()),
+        skills(std::move(skill_set)) {
+    if (skills.size() != task.skills.size())
+      throw std::invalid_argument("the search needs one skill per skill of the task");
+    for (size_t k = 0; k < skills.size(); ++k)
+      if (!skills[k] || skills[k]->name() != task.skills[k].skill)
+        throw std::invalid_argument("skill " + std::to_string(k) + " is not the task's '" + task.skills[k].skill + "'");
+    if (q.start.graph_node < 0) throw std::invalid_argument("the query's start names no graph node");
     for (size_t m = 0; m < task.modes.size(); ++m) lambda.push_back(task.activated(static_cast<int>(m)));
     // Fewest mode changes from each mode to the goal mode, over tau (breadth first, backwards).
     modes_left.assign(task.modes.size(), -1);
@@ -136,14 +152,14 @@ struct MultimodalSearch::State {
             grew = true;
           }
     }
-    heading_bin = deg_to_rad(req.closed_heading_deg);
+    heading_bin = deg_to_rad(params.closed_heading_deg);
     // Modes whose way on goes through a skill acting at one place: h goes there, then on.
     subgoal.resize(task.modes.size());
     for (size_t m = 0; m < task.modes.size(); ++m)
       for (int k : lambda[m]) {
         double x, z;
         if (task.skills[k].to_mode == static_cast<int>(m) || !skills[k]->floor_target(x, z)) continue;
-        auto to_target = std::make_shared<FloorDistance>(scene, x, z, req.floor_cell_m, kFloorInflate);
+        auto to_target = std::make_shared<FloorDistance>(scene, x, z, params.floor_cell_m, params.floor_clearance_m);
         const double on = floor.at(x, z);
         if (std::isfinite(on)) subgoal[m] = {to_target, on};
         break;
@@ -153,10 +169,11 @@ struct MultimodalSearch::State {
   double heuristic(const GroundPose& p, int world = 0, int mode = -1) const {
     const int left = mode < 0 ? 0 : modes_left[mode];
     if (left < 0) return std::numeric_limits<double>::infinity();
-    const double changes = left * req.mode_change_cost_m;
+    const double changes = left * params.mode_change_cost_m;
     if (mode >= 0 && subgoal[mode].first)
-      return std::max(0.0, subgoal[mode].first->at(p.x, p.z) - 0.5) + subgoal[mode].second + changes;
-    return std::max(0.0, floor_of(world).at(p.x, p.z) - req.goal_radius) + changes;
+      return std::max(0.0, subgoal[mode].first->at(p.x, p.z) - params.subgoal_radius_m) + subgoal[mode].second +
+             changes;
+    return std::max(0.0, floor_of(world).at(p.x, p.z) - query.goal.radius) + changes;
   }
   // The walking distance with the leaves a world state leaves settled, shared by the states
   // whose leaves stand alike (to a tenth of a degree).
@@ -180,8 +197,8 @@ struct MultimodalSearch::State {
       Scene with = scene;
       with.boxes.insert(with.boxes.end(), leaves.begin(), leaves.end());
       it = floors
-               .emplace(key, std::make_unique<FloorDistance>(with, req.goal_x, req.goal_z, req.floor_cell_m,
-                                                             kSettledInflate))
+               .emplace(key, std::make_unique<FloorDistance>(with, query.goal.x, query.goal.z, params.floor_cell_m,
+                                                             params.settled_clearance_m))
                .first;
     }
     return *it->second;
@@ -189,13 +206,14 @@ struct MultimodalSearch::State {
 
   const WorldStates* worlds;
   const Task& task;
-  const MotionGraph& graph;
-  const PlanRequest req;
+  const PlanQuery query;
+  const PlanBudget budget;
+  const SearchParams params;
   const Scene scene;
   // Walking distance around the boxes; infinite where walls cut a place off from the goal.
   const FloorDistance floor;
   const Clock::time_point t0;
-  std::vector<Skill*> skills;
+  const std::vector<Skill*> skills;
   std::vector<std::vector<int>> lambda;
   std::vector<int> modes_left;  // -1: the goal mode cannot follow
   // Per mode, when set: the walking distance to where the mode's way on begins, and from there
@@ -215,15 +233,18 @@ struct MultimodalSearch::State {
   double last_progress = 0.0;
 };
 
-MultimodalSearch::MultimodalSearch(const std::vector<Skill*>& skills, const Task& task, const MotionGraph& graph,
-                                   const Scene& scene, const PlanRequest& request, const WorldStates* worlds)
-    : s_(std::make_unique<State>(skills, task, graph, scene, request, worlds)) {
+MultimodalSearch::MultimodalSearch(std::vector<Skill*> skills, const Task& task, const Scene& scene,
+                                   const PlanQuery& query, PlanBudget budget, SearchParams params,
+                                   const WorldStates* worlds)
+    : s_(std::make_unique<State>(std::move(skills), task, scene, query, std::move(budget), params, worlds)) {
   State& s = *s_;
   PlanResult& result = s.result;
-  result.start_node = start_node_for_seed(graph, request.seed);
-  result.best_distance_m = planar_length(request.start.x - request.goal_x, request.start.z - request.goal_z);
-  result.reason = precheck(s.scene, request);
-  if (result.reason.empty() && !s.floor.reachable(request.start.x, request.start.z))
+  const GroundPose& start = query.start.pose;
+  result.start = start;
+  result.start_node = query.start.graph_node;
+  result.best_distance_m = planar_length(start.x - query.goal.x, start.z - query.goal.z);
+  result.reason = precheck(s.scene, query);
+  if (result.reason.empty() && !s.floor.reachable(start.x, start.z))
     result.reason = "the goal is unreachable: walls separate it from the start";
   if (!result.reason.empty()) {
     s.done = true;
@@ -231,8 +252,8 @@ MultimodalSearch::MultimodalSearch(const std::vector<Skill*>& skills, const Task
     return;
   }
   for (const TaskSkill& k : task.skills) result.skills.push_back({k.skill});
-  s.tree.push_back({{task.start_mode, result.start_node, request.start, 0.0, 0, 0.0, 0, {}, request.start}, -1});
-  s.open.push({request.heuristic_weight * s.heuristic(request.start, 0, task.start_mode), 0});
+  s.tree.push_back({{task.start_mode, result.start_node, start, 0.0, 0, 0.0, 0, {}, start}, -1});
+  s.open.push({params.heuristic_weight * s.heuristic(start, 0, task.start_mode), 0});
 }
 
 MultimodalSearch::~MultimodalSearch() = default;
@@ -250,29 +271,30 @@ PlanProgress MultimodalSearch::progress() const {
 bool MultimodalSearch::run(double slice_ms) {
   State& s = *s_;
   if (s.done) return true;
-  const PlanRequest& req = s.req;
+  const PlanBudget& budget = s.budget;
+  const SearchParams& params = s.params;
   PlanResult& result = s.result;
   const double slice_end = s.elapsed_ms() + slice_ms;
   bool stop = false;
   while (!s.open.empty() && !stop) {
     {  // every expansion: a clock read costs far less than one expansion
       const double now = s.elapsed_ms();
-      if (now > req.time_limit_s * 1000.0) {
-        result.reason = "time limit of " + short_number(req.time_limit_s) + " s reached";
+      if (now > budget.time_limit_s * 1000.0) {
+        result.reason = "time limit of " + short_number(budget.time_limit_s) + " s reached";
         break;
       }
-      if (s.cancel_requested || (req.cancelled && req.cancelled())) {
+      if (s.cancel_requested || (budget.cancelled && budget.cancelled())) {
         result.reason = "cancelled";
         break;
       }
-      if (req.progress && now - s.last_progress >= req.progress_interval_ms) {
+      if (budget.progress && now - s.last_progress >= budget.progress_interval_ms) {
         s.last_progress = now;
-        req.progress(progress());
+        budget.progress(progress());
       }
       if (now >= slice_end) return false;  // more to do: call run again
     }
-    if (result.expansions >= req.max_expansions) {
-      result.reason = "expansion limit of " + std::to_string(req.max_expansions) + " reached";
+    if (result.expansions >= budget.max_expansions) {
+      result.reason = "expansion limit of " + std::to_string(budget.max_expansions) + " reached";
       break;
     }
     const int id = s.open.top().id;
@@ -293,27 +315,33 @@ bool MultimodalSearch::run(double slice_ms) {
       stats.calls++;
       stats.children += static_cast<long>(s.children.size());
       stats.ms += s.elapsed_ms() - t0;
-      int best_goal = -1;  // this expansion's cheapest child that ends in the goal
+      int best_goal = -1, best_goal_frames = 0;  // this expansion's cheapest child that ends in the goal
       for (size_t c = 0; c < s.children.size(); ++c) {
         Expansion& x = s.children[c];
         s.any_child = true;
         x.step.skill = k;
         x.step.mode = s.task.skills[k].to_mode;
         x.step.superimposed = skill->composition() == Composition::Superimpose;
-        result.best_distance_m = std::min(result.best_distance_m, x.closest_m);
-        if (x.step.mode == s.task.goal_mode && x.goal_frames >= 0) {
-          if (best_goal < 0 || x.cost < s.children[best_goal].cost) best_goal = static_cast<int>(c);
+        // The goal test, on the root's way through the partial motion: it may stop inside it.
+        int goal_frame;
+        double closest;
+        closest_approach(x, s.query.goal, goal_frame, closest);
+        result.best_distance_m = std::min(result.best_distance_m, closest);
+        if (x.step.mode == s.task.goal_mode && closest <= s.query.goal.radius) {
+          if (best_goal < 0 || x.cost < s.children[best_goal].cost)
+            best_goal = static_cast<int>(c), best_goal_frames = goal_frame;
           continue;
         }
         const int world = x.world >= 0 ? x.world : node.world;
         const uint64_t world_key = s.worlds && world > 0 ? s.worlds->signature(world) : 0;
-        if (!s.closed.insert(state_key(x.step.mode, x.graph_node, world_key, x.pose, req.closed_cell_m, s.heading_bin))
+        if (!s.closed
+                 .insert(state_key(x.step.mode, x.graph_node, world_key, x.pose, params.closed_cell_m, s.heading_bin))
                  .second)
           continue;
         const double h = s.heuristic(x.pose, world, x.step.mode);
         if (!std::isfinite(h)) continue;
-        if (req.cull_max_nodes > 0 &&
-            ++s.per_cell[cull_key(x.step.mode, x.pose, req.cull_cell_m)] > req.cull_max_nodes) {
+        if (params.cull_max_nodes > 0 &&
+            ++s.per_cell[cull_key(x.step.mode, x.pose, params.cull_cell_m)] > params.cull_max_nodes) {
           result.culled_nodes++;
           continue;
         }
@@ -321,9 +349,9 @@ bool MultimodalSearch::run(double slice_ms) {
         s.tree.push_back({{x.step.mode, x.graph_node, x.pose, g, node.depth + 1, node.time_s + x.duration_s, world,
                            x.step, node.pose},
                           id});
-        result.tree.push_back(
-            {id, x.step.mode, x.step.skill, node.pose.x, node.pose.z, x.pose.x, x.pose.z, x.pose.heading});
-        s.open.push({g + req.heuristic_weight * h, static_cast<int>(s.tree.size()) - 1});
+        result.tree.push_back({id, x.step.mode, x.step.skill, x.step.layer != nullptr, node.pose.x, node.pose.z,
+                               x.pose.x, x.pose.z, x.pose.heading});
+        s.open.push({g + params.heuristic_weight * h, static_cast<int>(s.tree.size()) - 1});
       }
       if (best_goal >= 0) {
         // A solution: the branch up to here, the last partial motion stopped in the goal.
@@ -331,7 +359,7 @@ bool MultimodalSearch::run(double slice_ms) {
         Solution sol;
         sol.cost = node.g + x.cost;
         PlanStep last = x.step;
-        last.frames = x.goal_frames;
+        last.frames = best_goal_frames;
         sol.steps.push_back(last);
         for (int n = id; s.tree[n].parent >= 0; n = s.tree[n].parent) sol.steps.push_back(s.tree[n].node.step);
         std::reverse(sol.steps.begin(), sol.steps.end());
@@ -339,7 +367,7 @@ bool MultimodalSearch::run(double slice_ms) {
       }
     }
     result.frontier_max = std::max(result.frontier_max, static_cast<long>(s.open.size()));
-    stop = static_cast<int>(result.solutions.size()) >= req.max_solutions;
+    stop = static_cast<int>(result.solutions.size()) >= budget.max_solutions;
   }
   s.done = true;
   result.tree_nodes = static_cast<long>(s.tree.size());
@@ -359,9 +387,9 @@ bool MultimodalSearch::run(double slice_ms) {
   return true;
 }
 
-PlanResult plan_multimodal(const std::vector<Skill*>& skills, const Task& task, const MotionGraph& graph,
-                           const Scene& scene, const PlanRequest& request) {
-  MultimodalSearch search(skills, task, graph, scene, request);
+PlanResult plan_multimodal(std::vector<Skill*> skills, const Task& task, const Scene& scene, const PlanQuery& query,
+                           PlanBudget budget, SearchParams params) {
+  MultimodalSearch search(std::move(skills), task, scene, query, std::move(budget), params);
   search.run(std::numeric_limits<double>::infinity());
   return search.result();
 }

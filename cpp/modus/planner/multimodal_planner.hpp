@@ -2,14 +2,17 @@
 // the skills compete. From the lowest-cost node of the frontier (f = g + w h, h the walking
 // distance to the goal) it asks every skill lambda activates in the node's mode, and tau
 // allows, for its partial motions, and adds them as children. A child in the goal mode whose
-// motion passes through the goal region is a solution.
+// root passes through the goal region is a solution: the goal test is the planner's, on the
+// root path each partial motion comes with.
 #pragma once
 
 #include <memory>
 #include <vector>
 
-#include "modus/graph/motion_graph.hpp"
+#include "modus/planner/plan_budget.hpp"
+#include "modus/planner/plan_query.hpp"
 #include "modus/planner/plan_types.hpp"
+#include "modus/planner/search_params.hpp"
 #include "modus/planner/skill.hpp"
 #include "modus/planner/task.hpp"
 #include "modus/world/scene.hpp"
@@ -18,14 +21,15 @@
 namespace modus {
 
 // The search as an object that runs in slices, so that a single-threaded caller (the page's
-// worker) can answer a Cancel between them. `skills` is Sigma; the task's skills name them
-// (std::invalid_argument when one is not in the set). Skills, task, graph and scene must
+// worker) can answer a Cancel between them. `skills[k]` is the skill the task's skills[k]
+// names (Sigma in the task's order; one skill may serve several entries). The query's start
+// names its graph node (std::invalid_argument otherwise). Skills, task, scene and worlds must
 // outlive the search.
 class MultimodalSearch {
  public:
   // `worlds`, when skills change the scene, lets the heuristic see the doors they leave open.
-  MultimodalSearch(const std::vector<Skill*>& skills, const Task& task, const MotionGraph& graph, const Scene& scene,
-                   const PlanRequest& request, const WorldStates* worlds = nullptr);
+  MultimodalSearch(std::vector<Skill*> skills, const Task& task, const Scene& scene, const PlanQuery& query,
+                   PlanBudget budget = {}, SearchParams params = {}, const WorldStates* worlds = nullptr);
   ~MultimodalSearch();
   // Searches for about `slice_ms`; true when the search has finished (result() is final).
   bool run(double slice_ms);
@@ -40,7 +44,7 @@ class MultimodalSearch {
 };
 
 // The whole search in one call.
-PlanResult plan_multimodal(const std::vector<Skill*>& skills, const Task& task, const MotionGraph& graph,
-                           const Scene& scene, const PlanRequest& request);
+PlanResult plan_multimodal(std::vector<Skill*> skills, const Task& task, const Scene& scene, const PlanQuery& query,
+                           PlanBudget budget = {}, SearchParams params = {});
 
 }  // namespace modus

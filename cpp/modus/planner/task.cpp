@@ -21,12 +21,4 @@ std::vector<int> Task::activated(int mode) const {
   return out;
 }
 
-Task locomotion_task() {
-  Task t;
-  t.modes = {"locomotion"};
-  t.next = {{0}};
-  t.skills = {{"locomotion", {0}, 0}};
-  return t;
-}
-
 }  // namespace modus

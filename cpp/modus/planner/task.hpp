@@ -25,7 +25,4 @@ struct Task {
   std::vector<int> activated(int mode) const;
 };
 
-// Locomotion only: one mode, the locomotion skill leading back to it.
-Task locomotion_task();
-
 }  // namespace modus

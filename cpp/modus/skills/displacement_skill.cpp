@@ -3,23 +3,44 @@
 #include <algorithm>
 
 namespace modus {
-namespace {}  // namespace
 
-bool DisplacementSkill::can_activate(const SearchNode& node) const {
-  const WorldState& w = ctx_->worlds[node.world];
-  return w.grasp.door >= 0 && w.door_angles[w.grasp.door] < ctx_->scene.doors[w.grasp.door].max_angle - 1e-6;
+// The hand on the handle, per frame of the partial motion.
+struct DisplacementLayer : SkillLayer {
+  Side side;
+  int door;
+  Quat hand_in_leaf;
+  std::vector<double> angles, swivels, torso;  // per frame 1..n
+  std::vector<Vec3> torso_axes;
+};
+
+namespace {
+
+constexpr char kName[] = "displace";
+
+}  // namespace
+
+std::string DisplacementSkill::name() const { return kName; }
+
+void register_displacement_skill(SkillRegistry& registry) {
+  registry.add(kName, [](const SkillContext& c) { return std::make_unique<DisplacementSkill>(c); });
 }
 
-int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool may_stop_early, DisplacementRecord& rec,
+bool DisplacementSkill::can_activate(const SearchNode& node) const {
+  const WorldState& w = ctx_.worlds[node.world];
+  return w.grasp.door >= 0 && w.door_angles[w.grasp.door] < ctx_.scene.doors[w.grasp.door].max_angle - 1e-6;
+}
+
+int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool may_stop_early, DisplacementLayer& rec,
                               std::vector<Quat>& last_pose) {
-  ManipulationContext& c = *ctx_;
+  ManipulationContext& c = ctx_;
+  const DisplacementParams& params = c.params.displacement;
   const ManipulationBody& body = c.body;
   const Skeleton& s = body.skeleton();
   const WorldState& world = c.worlds[node.world];
   const Grasp& grasp = world.grasp;
   const Door& door = c.scene.doors[grasp.door];
   const ArmChain& arm = body.arm(grasp.side);
-  const double max_turn = deg_to_rad(c.params.door_speed_deg_s) / c.fps();
+  const double max_turn = deg_to_rad(params.door_speed_deg_s) / c.fps();
   double angle = world.door_angles[grasp.door], swivel = grasp.swivel, torso = grasp.torso_angle;
   Vec3 axis = grasp.torso_axis;
   int still = 0;  // frames without the door moving
@@ -29,7 +50,7 @@ int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool m
   // door could have reached by then within the arm's reach (the torso's turn aside)? If not,
   // the hand is bound to let go: no need to work through the frames.
   if (!may_stop_early) {
-    const double reach = arm.upper + arm.lower + body.grip_in_hand(grasp.side).norm() + 0.05;
+    const double reach = arm.upper + arm.lower + body.grip_in_hand(grasp.side).norm() + params.reach_slack_m;
     for (const int f : {n / 4, n / 2, n}) {
       if (f < 1) continue;
       Vec3 shoulder;
@@ -62,17 +83,19 @@ int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool m
       const double next_torso = c.torso_turn(root, pose.data(), leaf, torso, next_axis);
       body.turn_spine(root, pose.data(), next_axis, next_torso);
       // The body under the arm first (no IK needed to rule the frame out), then the arm.
-      if (body.collides(root, pose.data(), obstacles, c.params.body_margin_m, grasp.side,
+      if (body.collides(root, pose.data(), obstacles, c.params.arm.body_margin_m, grasp.side, c.body_scratch,
                         ManipulationBody::Parts::AllButArm))
         continue;
       const GripTarget g = c.grip(grasp.door, a, rec.hand_in_leaf, grasp.side);
       const ArmIkResult ik = solve_arm_ik_search(
-          s, arm, root, pose.data(), g.wrist, g.hand,
-          [&](const Quat* p) { return body.collides(root, p, obstacles, c.params.arm_margin_m, grasp.side); },
-          deg_to_rad(5.0), swivel, deg_to_rad(60.0));
+          s, arm, root, pose.data(), g.wrist, g.hand, c.ik_scratch,
+          [&](const Quat* p) {
+            return body.collides(root, p, obstacles, c.params.arm.arm_margin_m, grasp.side, c.body_scratch);
+          },
+          deg_to_rad(params.swivel_step_deg), swivel, deg_to_rad(params.swivel_range_deg));
       if (ik.status != IkStatus::Ok) continue;
       set_arm_pose(arm, ik, pose.data());
-      if (turn > 0.0 && !stretched && ik.extension > 0.93) {
+      if (turn > 0.0 && !stretched && ik.extension > params.stretch_limit) {
         stretched = true;
         stretched_angle = a;
         continue;
@@ -89,38 +112,38 @@ int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool m
     rec.torso_axes.push_back(axis);
     last_pose = pose;
     // Standing still: no point once the door is fully open or has stopped moving.
-    if (may_stop_early && (angle >= door.max_angle - 1e-9 || still >= 10)) return f;
+    if (may_stop_early && (angle >= door.max_angle - 1e-9 || still >= params.still_frames)) return f;
   }
   return n;
 }
 
 void DisplacementSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
-  ManipulationContext& c = *ctx_;
+  ManipulationContext& c = ctx_;
+  const DisplacementParams& params = c.params.displacement;
   const WorldState& world = c.worlds[node.world];
   const int door = world.grasp.door;
   const double start_angle = world.door_angles[door];
-  const double min_opening = deg_to_rad(c.params.min_opening_deg);
+  const double min_opening = deg_to_rad(params.min_opening_deg);
   // Bases: standing still, then every out-edge of the node in its original form; walking into
   // the world without the held door's leaf (which moves) rules an edge out before any IK.
   std::vector<Box> fixed = c.worlds.obstacles(node.world);
   fixed.erase(fixed.begin() + static_cast<std::ptrdiff_t>(c.scene.boxes.size() + door));
-  const std::vector<Expansion> options =
-      c.moves_from(node, graph_, c.params.open_hold_frames, fixed, c.params.body_margin_m);
+  const std::vector<Expansion> options = c.moves_from(node, params.hold_frames, fixed, c.params.arm.body_margin_m);
   std::vector<Motion> bases;
-  for (const Expansion& x : options)
-    bases.push_back(x.step.edge < 0 ? c.body.hold_base(node.graph_node, node.pose, x.step.frames)
-                                    : c.body.step_base(x.step, node.pose));
+  for (const Expansion& x : options) bases.push_back(c.base_of(x, node));
   for (size_t i = 0; i < options.size(); ++i) {
     Expansion x = options[i];
     const bool hold = x.step.edge < 0;
-    DisplacementRecord rec{world.grasp.side, door, world.grasp.hand_in_leaf, {}, {}, {}, {}};
+    auto layer = std::make_shared<DisplacementLayer>();
+    DisplacementLayer& r = *layer;
+    r.side = world.grasp.side;
+    r.door = door;
+    r.hand_in_leaf = world.grasp.hand_in_leaf;
     std::vector<Quat> last;
-    const int frames = follow(node, bases[i], hold, rec, last);
-    if (frames < (hold ? 5 : x.step.frames)) continue;
-    const double end_angle = rec.angles.back();
+    const int frames = follow(node, bases[i], hold, r, last);
+    if (frames < (hold ? params.min_hold_frames : x.step.frames)) continue;
+    const double end_angle = r.angles.back();
     if (end_angle < start_angle + min_opening) continue;
-    records_.push_back(std::move(rec));
-    const DisplacementRecord& r = records_.back();
     WorldState next = world;
     next.door_angles[door] = end_angle;
     next.grasp.swivel = r.swivels.back();
@@ -129,20 +152,20 @@ void DisplacementSkill::expand(const SearchNode& node, std::vector<Expansion>& o
     next.grasp.layer_end = last;
     if (hold) {
       x.step.frames = frames;
+      x.path.frames = frames;
       x.duration_s = frames / c.fps();
-      x.cost = ManipulationContext::standing_cost(x.duration_s);
+      x.cost = c.standing_cost(x.duration_s);
     }
     x.world = c.worlds.add(std::move(next));
-    x.step.payload = static_cast<int>(records_.size()) - 1;
+    x.step.layer = std::move(layer);
     out.push_back(x);
   }
 }
 
 void DisplacementSkill::superimpose(const PlanStep& step, LayeredMotion& lm, int first, int last) const {
-  const ManipulationContext& c = *ctx_;
-  const DisplacementRecord& rec = records_[step.payload];
+  ManipulationContext& c = ctx_;
+  const DisplacementLayer& rec = static_cast<const DisplacementLayer&>(*step.layer);
   const ManipulationBody& body = c.body;
-  const Skeleton& s = body.skeleton();
   const ArmChain& arm = body.arm(rec.side);
   Motion& m = lm.motion;
   for (int f = first; f <= last; ++f) {
@@ -150,8 +173,7 @@ void DisplacementSkill::superimpose(const PlanStep& step, LayeredMotion& lm, int
     const Vec3& root = m.root_positions[f];
     body.turn_spine(root, m.pose(f), rec.torso_axes[k], rec.torso[k]);
     const GripTarget g = c.grip(rec.door, rec.angles[k], rec.hand_in_leaf, rec.side);
-    const ArmIkResult ik = solve_arm_ik_search(s, arm, root, m.pose(f), g.wrist, g.hand, {}, deg_to_rad(2.0),
-                                               rec.swivels[k], deg_to_rad(20.0));
+    const ArmIkResult ik = c.regrip(rec.side, root, m.pose(f), g, rec.swivels[k]);
     if (ik.status != IkStatus::Unreachable) set_arm_pose(arm, ik, m.pose(f));
     lm.contact[f] = {rec.door, arm.wrist, body.grip_in_hand(rec.side), g.handle};
     lm.door_angles[rec.door][f] = rec.angles[k];

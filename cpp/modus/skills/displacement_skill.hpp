@@ -8,36 +8,28 @@
 
 #include <vector>
 
-#include "modus/graph/motion_graph.hpp"
-#include "modus/planner/skill.hpp"
 #include "modus/skills/manipulation_context.hpp"
 
 namespace modus {
 
-struct DisplacementRecord {
-  Side side;
-  int door;
-  Quat hand_in_leaf;
-  std::vector<double> angles, swivels, torso;  // per frame 1..n
-  std::vector<Vec3> torso_axes;
-};
+struct DisplacementLayer;
 
 class DisplacementSkill : public Skill {
  public:
-  DisplacementSkill(std::shared_ptr<ManipulationContext> ctx, const MotionGraph& graph)
-      : ctx_(std::move(ctx)), graph_(graph) {}
-  std::string name() const override { return "displace"; }
+  explicit DisplacementSkill(const SkillContext& context) : ctx_(context) {}
+  std::string name() const override;
   bool can_activate(const SearchNode& node) const override;
   void expand(const SearchNode& node, std::vector<Expansion>& out) override;
   void superimpose(const PlanStep& step, LayeredMotion& motion, int first, int last) const override;
 
  private:
   // Follows the handle over a base motion; the number of frames it held on (0..n).
-  int follow(const SearchNode& node, const Motion& base, bool may_stop_early, DisplacementRecord& rec,
+  int follow(const SearchNode& node, const Motion& base, bool may_stop_early, DisplacementLayer& rec,
              std::vector<Quat>& last_pose);
-  std::shared_ptr<ManipulationContext> ctx_;
-  const MotionGraph& graph_;
-  std::vector<DisplacementRecord> records_;
+  mutable ManipulationContext ctx_;  // superimpose reuses its buffers
 };
+
+// Registers sigma_disp as "displace".
+void register_displacement_skill(SkillRegistry& registry);
 
 }  // namespace modus

@@ -29,18 +29,28 @@ bool track_collides(const SegmentTrack& t, const GroundPose& origin_pose, const 
   return false;
 }
 
-LocomotionSkill::LocomotionSkill(const MotionGraph& graph, const Scene& scene, const PlanRequest& request,
-                                 WorldStates& worlds, int max_children)
-    : graph_(graph), scene_(scene), request_(request), worlds_(&worlds), max_children_(max_children) {}
+namespace {
 
-LocomotionSkill::LocomotionSkill(const MotionGraph& graph, const Scene& scene, const PlanRequest& request,
-                                 int max_children)
-    : graph_(graph),
-      scene_(scene),
-      request_(request),
-      own_worlds_(std::make_unique<WorldStates>(scene)),
-      worlds_(own_worlds_.get()),
-      max_children_(max_children) {}
+constexpr char kName[] = "locomotion";
+
+}  // namespace
+
+LocomotionSkill::LocomotionSkill(const SkillContext& c)
+    : graph_(c.character.graph()), scene_(c.scene), worlds_(c.worlds), params_(c.params.locomotion) {}
+
+std::string LocomotionSkill::name() const { return kName; }
+
+void register_locomotion_skill(SkillRegistry& registry) {
+  registry.add(kName, [](const SkillContext& c) { return std::make_unique<LocomotionSkill>(c); });
+}
+
+Task locomotion_task() {
+  Task t;
+  t.modes = {"locomotion"};
+  t.next = {{0}};
+  t.skills = {{kName, {0}, 0}};
+  return t;
+}
 
 EdgeMove edge_move(const MotionGraph& graph, const GroundPose& from, int e, int variant) {
   const GraphEdge& edge = graph.edges[e];
@@ -66,49 +76,41 @@ Expansion EdgeMove::expansion() const {
   x.pose = end;
   x.cost = length_m;
   x.duration_s = duration_s;
+  x.path.track = &track->root;
+  x.path.origin = step.origin;
+  x.path.entry_shift = entry_shift;
+  x.path.blend_frames = blend_frames;
+  x.path.frames = step.frames;
   x.step = step;
   return x;
 }
 
 void LocomotionSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
-  const std::vector<Box>& obstacles = worlds_->obstacles(node.world);
+  const std::vector<Box>& obstacles = worlds_.obstacles(node.world);
   const auto& edges = graph_.out_edges[node.graph_node];
-  const size_t count = max_children_ > 0 ? std::min(edges.size(), static_cast<size_t>(max_children_)) : edges.size();
+  const size_t count =
+      params_.max_children > 0 ? std::min(edges.size(), static_cast<size_t>(params_.max_children)) : edges.size();
   for (size_t i = 0; i < count; ++i) {
     const int e = edges[i];
     const Segment& segment = graph_.segments[graph_.edges[e].segment];
-    const int variants = request_.use_deformations ? segment.variants() : 1;
+    const int variants = params_.use_deformations ? segment.variants() : 1;
     for (int v = 0; v < variants; ++v) {
       const EdgeMove move = edge_move(graph_, node.pose, e, v);
       const SegmentTrack& track = *move.track;
       const GroundFrame placed(move.step.origin);
       const int blend = move.blend_frames;
       const Vec3& entry_shift = move.entry_shift;
-      if (track_collides(track, move.step.origin, obstacles, request_.collision_margin_m, entry_shift, blend)) {
+      if (track_collides(track, move.step.origin, obstacles, params_.collision_margin_m, entry_shift, blend)) {
         continue;
       }
       bool inside = true;
       for (int k : track.sample_frames) {
         double x, z;
         placed.place(track.root[k].x, track.root[k].z, x, z);
-        inside = inside && scene_.inside_bounds(x, z, request_.bounds_margin_m);
+        inside = inside && scene_.inside_bounds(x, z, params_.bounds_margin_m);
       }
       if (!inside) continue;
-      // The goal test runs on every frame, where synthesis will put the root (the
-      // transition's root offset fades over the blend): the motion may stop inside a segment.
-      int best_k = -1;
-      double best_d = 1e300;
-      for (int k = 1; k < static_cast<int>(track.root.size()); ++k) {
-        const double w = blend > 0 ? fade_out(static_cast<double>(k) / blend) : 0.0;
-        double x, z;
-        placed.place(track.root[k].x + w * entry_shift.x(), track.root[k].z + w * entry_shift.z(), x, z);
-        const double d = planar_length(x - request_.goal_x, z - request_.goal_z);
-        if (d < best_d) best_d = d, best_k = k;
-      }
-      Expansion x = move.expansion();
-      x.goal_frames = best_d <= request_.goal_radius ? best_k : -1;
-      x.closest_m = best_d;
-      out.push_back(x);
+      out.push_back(move.expansion());
     }
   }
 }

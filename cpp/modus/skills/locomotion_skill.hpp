@@ -1,37 +1,35 @@
 // sigma_loc(n, j, alpha): the data-driven locomotion skill. From a node of the motion graph it
 // offers every out-edge (up to j of them) in every kept deformation alpha, placed on the floor,
-// whose sampled body stays clear of the scene; and says where each would stop in the goal.
+// whose sampled body stays clear of the scene (door leaves as they stand at the node) and
+// whose root stays inside the floor bounds.
 #pragma once
 
-#include <cstdint>
-#include <memory>
-
 #include "modus/graph/motion_graph.hpp"
-#include "modus/planner/plan_types.hpp"
 #include "modus/planner/skill.hpp"
-#include "modus/world/scene.hpp"
-#include "modus/world/world_state.hpp"
+#include "modus/planner/task.hpp"
+#include "modus/skills/skill_registry.hpp"
 
 namespace modus {
 
 class LocomotionSkill : public Skill {
  public:
-  // The door leaves are obstacles as they stand at each node (in `worlds`).
-  LocomotionSkill(const MotionGraph& graph, const Scene& scene, const PlanRequest& request, WorldStates& worlds,
-                  int max_children = 0);
-  // Without skills that change the world: the doors stay closed.
-  LocomotionSkill(const MotionGraph& graph, const Scene& scene, const PlanRequest& request, int max_children = 0);
-  std::string name() const override { return "locomotion"; }
+  explicit LocomotionSkill(const SkillContext& context);
+  std::string name() const override;
   void expand(const SearchNode& node, std::vector<Expansion>& out) override;
 
  private:
   const MotionGraph& graph_;
   const Scene& scene_;
-  const PlanRequest& request_;
-  std::unique_ptr<WorldStates> own_worlds_;
-  WorldStates* worlds_;
-  int max_children_;  // j: out-edges per expansion, 0 for all
+  WorldStates& worlds_;
+  const LocomotionParams& params_;
 };
+
+// Registers sigma_loc as "locomotion".
+void register_locomotion_skill(SkillRegistry& registry);
+
+// Locomotion only: one mode, the locomotion skill leading back to it. The task of a scene
+// without one.
+Task locomotion_task();
 
 // One out-edge of a graph node taken from a ground pose, in one of its variants: the step as
 // the plan records it, where it ends, and how the body fades in from the previous segment.
@@ -43,7 +41,7 @@ struct EdgeMove {
   Vec3 entry_shift;  // the previous root, seen from the segment's first root
   int blend_frames;
   double length_m, duration_s;
-  // As a partial motion: costing its length, ending at `end` in `to_node`.
+  // As a partial motion: costing its length, ending at `end` in `to_node`, its root's path.
   Expansion expansion() const;
 };
 EdgeMove edge_move(const MotionGraph& graph, const GroundPose& from, int edge, int variant);

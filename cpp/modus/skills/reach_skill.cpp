@@ -5,6 +5,27 @@
 #include "modus/core/easing.hpp"
 
 namespace modus {
+namespace {
+
+constexpr char kName[] = "reach";
+
+// One arm motion onto a handle, as planned: offsets per frame of the base segment.
+struct ReachLayer : SkillLayer {
+  Side side;
+  int door;
+  double angle;   // the door's angle
+  double swivel;  // of the IK solution on the last frame
+  Quat hand_in_leaf;
+  std::vector<RrtConfig> path;  // arm offsets, frames 0..n of the base
+};
+
+}  // namespace
+
+std::string ReachSkill::name() const { return kName; }
+
+void register_reach_skill(SkillRegistry& registry) {
+  registry.add(kName, [](const SkillContext& c) { return std::make_unique<ReachSkill>(c); });
+}
 
 bool make_reach_problem(ManipulationContext& ctx, const Motion& base, const std::vector<Box>& obstacles, int door,
                         double angle, Side side, ReachProblem& out) {
@@ -18,7 +39,7 @@ bool make_reach_problem(ManipulationContext& ctx, const Motion& base, const std:
   std::vector<Vec3> wp(s.size());
   std::vector<Quat> wr(s.size());
   const Vec3 root = base.root_positions[n];
-  const double margin = ctx.params.arm_margin_m;
+  const double margin = ctx.params.arm.arm_margin_m;
   const Vec3 handle = d.handle_point(angle);
   Quat hand = Quat::Identity();
   forward_kinematics(s, root, base.pose(n), wp.data(), wr.data());
@@ -26,9 +47,9 @@ bool make_reach_problem(ManipulationContext& ctx, const Motion& base, const std:
   for (int pass = 0; pass < 2; ++pass) {
     const Vec3 wrist = handle - hand * body.grip_in_hand(side);
     out.ik = solve_arm_ik_search(
-        s, arm, root, base.pose(n), wrist, hand,
-        [&](const Quat* pose) { return body.collides(root, pose, obstacles, margin, side); },
-        deg_to_rad(ctx.params.swivel_step_deg));
+        s, arm, root, base.pose(n), wrist, hand, ctx.ik_scratch,
+        [&](const Quat* pose) { return body.collides(root, pose, obstacles, margin, side, ctx.body_scratch); },
+        deg_to_rad(ctx.params.arm.swivel_step_deg));
     if (out.ik.status != IkStatus::Ok && out.ik.status != IkStatus::JointLimit) return false;
     if (pass == 1) break;
     // The forearm's world rotation with the wrist as the data holds it on the last frame.
@@ -48,28 +69,31 @@ bool make_reach_problem(ManipulationContext& ctx, const Motion& base, const std:
   // A state: the arm offset from the base's own posture at that frame, free of the world.
   const Motion* m = &base;
   const ManipulationBody* b = &body;
-  p.valid = [m, b, obstacles, margin, side](const RrtConfig& c, int f) {
-    thread_local std::vector<Quat> pose;
-    pose.assign(m->pose(f), m->pose(f) + m->joint_count);
-    b->apply_arm_offsets(side, c, m->pose(f), pose.data());
-    return !b->collides(m->root_positions[f], pose.data(), obstacles, margin, side);
+  std::vector<Quat>* pose = &ctx.pose_scratch;
+  ManipulationBody::Scratch* scratch = &ctx.body_scratch;
+  p.valid = [m, b, obstacles, margin, side, pose, scratch](const RrtConfig& c, int f) {
+    pose->assign(m->pose(f), m->pose(f) + m->joint_count);
+    b->apply_arm_offsets(side, c, m->pose(f), pose->data());
+    return !b->collides(m->root_positions[f], pose->data(), obstacles, margin, side, *scratch);
   };
   return true;
 }
 
 std::vector<int> ReachSkill::doors_in_reach(const SearchNode& node) const {
   std::vector<int> doors;
-  const ManipulationContext& c = *ctx_;
-  if (node.step.edge < 0 || node.step.superimposed || node.step.frames < 10) return doors;  // on a walking segment
+  const ManipulationContext& c = ctx_;
+  const ReachParams& p = c.params.reach;
+  // On a walking segment long enough for the arm to get there.
+  if (node.step.edge < 0 || node.step.superimposed || node.step.frames < p.min_base_frames) return doors;
   const WorldState& w = c.worlds[node.world];
   if (w.grasp.door >= 0) return doors;  // the hand is busy
   for (size_t d = 0; d < c.scene.doors.size(); ++d) {
     const Door& door = c.scene.doors[d];
     const Vec3 h = door.handle_point(w.door_angles[d]);
     const double dx = h.x() - node.pose.x, dz = h.z() - node.pose.z;
-    if (planar_length(dx, dz) > c.params.reach_distance_m) continue;
+    if (planar_length(dx, dz) > p.reach_distance_m) continue;
     // On the front side, the handle ahead rather than behind.
-    if (front_distance(door, node.pose.x, node.pose.z) < 0.1) continue;
+    if (front_distance(door, node.pose.x, node.pose.z) < p.front_min_m) continue;
     if (dx * std::sin(node.pose.heading) + dz * std::cos(node.pose.heading) < 0.0) continue;
     doors.push_back(static_cast<int>(d));
   }
@@ -77,9 +101,9 @@ std::vector<int> ReachSkill::doors_in_reach(const SearchNode& node) const {
 }
 
 bool ReachSkill::floor_target(double& x, double& z) const {
-  if (ctx_->scene.doors.empty()) return false;
-  const Door& d = ctx_->scene.doors[0];
-  const Vec3 p = d.handle_point(0.0) + 0.35 * d.front();
+  if (ctx_.scene.doors.empty()) return false;
+  const Door& d = ctx_.scene.doors[0];
+  const Vec3 p = d.handle_point(0.0) + ctx_.params.reach.standoff_m * d.front();
   x = p.x();
   z = p.z();
   return true;
@@ -88,10 +112,10 @@ bool ReachSkill::floor_target(double& x, double& z) const {
 bool ReachSkill::can_activate(const SearchNode& node) const { return !doors_in_reach(node).empty(); }
 
 void ReachSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
-  ManipulationContext& c = *ctx_;
+  ManipulationContext& c = ctx_;
   const std::vector<int> doors = doors_in_reach(node);
   if (doors.empty()) return;
-  const Motion base = c.body.step_base(node.step, node.step_start);
+  const Motion base = c.step_base(node.step, node.step_start);
   const std::vector<Box>& obstacles = c.worlds.obstacles(node.world);
   const WorldState& world = c.worlds[node.world];
   for (int d : doors) {
@@ -101,9 +125,15 @@ void ReachSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
       if (!make_reach_problem(c, base, obstacles, d, angle, side, problem)) {
         continue;
       }
-      const TimedRrtResult r = plan_timed_rrt(problem.rrt, c.rng, c.rrt_options());
+      TimedRrtResult r = plan_timed_rrt(problem.rrt, c.rng, c.rrt_options());
       if (!r.success) continue;
-      records_.push_back({side, d, angle, problem.ik.swivel, problem.hand_in_leaf, r.path});
+      auto layer = std::make_shared<ReachLayer>();
+      layer->side = side;
+      layer->door = d;
+      layer->angle = angle;
+      layer->swivel = problem.ik.swivel;
+      layer->hand_in_leaf = problem.hand_in_leaf;
+      layer->path = std::move(r.path);
       WorldState next = c.worlds[node.world];
       next.grasp.door = d;
       next.grasp.side = side;
@@ -116,18 +146,18 @@ void ReachSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
       Expansion x;
       x.graph_node = node.graph_node;
       x.pose = node.pose;
-      x.cost = 0.1;
+      x.cost = c.params.reach.cost_m;
       x.world = c.worlds.add(std::move(next));
       x.step.origin = node.pose;
-      x.step.payload = static_cast<int>(records_.size()) - 1;
+      x.step.layer = std::move(layer);
       out.push_back(x);
     }
   }
 }
 
 void ReachSkill::superimpose(const PlanStep& step, LayeredMotion& lm, int first, int last) const {
-  const ManipulationContext& c = *ctx_;
-  const ReachRecord& rec = records_[step.payload];
+  ManipulationContext& c = ctx_;
+  const ReachLayer& rec = static_cast<const ReachLayer&>(*step.layer);
   const ManipulationBody& body = c.body;
   const Skeleton& s = body.skeleton();
   const ArmChain& arm = body.arm(rec.side);
@@ -136,15 +166,14 @@ void ReachSkill::superimpose(const PlanStep& step, LayeredMotion& lm, int first,
   // The hand goes exactly onto the handle on the frame as synthesised: IK there, and its
   // difference to the plan blended in over the last frames.
   const GripTarget g = c.grip(rec.door, rec.angle, rec.hand_in_leaf, rec.side);
-  const ArmIkResult ik = solve_arm_ik_search(s, arm, m.root_positions[last], m.pose(last), g.wrist, g.hand, {},
-                                             deg_to_rad(2.0), rec.swivel, deg_to_rad(20.0));
+  const ArmIkResult ik = c.regrip(rec.side, m.root_positions[last], m.pose(last), g, rec.swivel);
   RrtConfig fix = RrtConfig::Zero(9);
   if (ik.status == IkStatus::Ok || ik.status == IkStatus::JointLimit) {
     std::vector<Quat> layered(m.pose(last), m.pose(last) + s.size());
     set_arm_pose(arm, ik, layered.data());
     fix = body.arm_offsets(rec.side, m.pose(last), layered.data()) - rec.path[n];
   }
-  const int blend = std::min(n, 12);
+  const int blend = std::min(n, c.params.reach.final_blend_frames);
   for (int k = 1; k <= n; ++k) {
     const int f = first + k - 1;
     const double u = std::clamp(static_cast<double>(k - (n - blend)) / blend, 0.0, 1.0);

@@ -7,21 +7,9 @@
 
 #include <vector>
 
-#include "modus/planner/skill.hpp"
-#include "modus/planner/timed_rrt.hpp"
 #include "modus/skills/manipulation_context.hpp"
 
 namespace modus {
-
-// One arm motion onto a handle, as planned: offsets per frame of the base segment.
-struct ReachRecord {
-  Side side;
-  int door;
-  double angle;   // the door's angle
-  double swivel;  // of the IK solution on the last frame
-  Quat hand_in_leaf;
-  std::vector<RrtConfig> path;  // arm offsets, frames 0..n of the base
-};
 
 // The reach problem on a base motion: from the base's own arm at frame 0 to the IK solution on
 // the handle at its last frame. False (with the IK's status) when the handle cannot be held there.
@@ -35,8 +23,8 @@ bool make_reach_problem(ManipulationContext& ctx, const Motion& base, const std:
 
 class ReachSkill : public Skill {
  public:
-  explicit ReachSkill(std::shared_ptr<ManipulationContext> ctx) : ctx_(std::move(ctx)) {}
-  std::string name() const override { return "reach"; }
+  explicit ReachSkill(const SkillContext& context) : ctx_(context) {}
+  std::string name() const override;
   Composition composition() const override { return Composition::Superimpose; }
   bool can_activate(const SearchNode& node) const override;
   // In front of the first door's handle.
@@ -47,8 +35,10 @@ class ReachSkill : public Skill {
  private:
   // The doors whose handle the character at this node could reach.
   std::vector<int> doors_in_reach(const SearchNode& node) const;
-  std::shared_ptr<ManipulationContext> ctx_;
-  std::vector<ReachRecord> records_;
+  mutable ManipulationContext ctx_;  // superimpose reuses its buffers
 };
+
+// Registers sigma_reach as "reach".
+void register_reach_skill(SkillRegistry& registry);
 
 }  // namespace modus

@@ -8,35 +8,24 @@
 #include <vector>
 
 #include "modus/core/easing.hpp"
-#include "modus/graph/motion_graph.hpp"
-#include "modus/planner/skill.hpp"
-#include "modus/planner/timed_rrt.hpp"
 #include "modus/skills/manipulation_context.hpp"
 
 namespace modus {
 
-struct ReleaseRecord {
-  Side side;
-  int door;
-  std::vector<RrtConfig> path;  // arm offsets, frames 0..n of the base
-  double torso;                 // the spine's turn at frame 0, eased out to 0
-  Vec3 torso_axis;
-};
-
 class ReleaseSkill : public Skill {
  public:
-  ReleaseSkill(std::shared_ptr<ManipulationContext> ctx, const MotionGraph& graph)
-      : ctx_(std::move(ctx)), graph_(graph) {}
-  std::string name() const override { return "release"; }
-  bool can_activate(const SearchNode& node) const override { return ctx_->worlds[node.world].grasp.door >= 0; }
+  explicit ReleaseSkill(const SkillContext& context) : ctx_(context) {}
+  std::string name() const override;
+  bool can_activate(const SearchNode& node) const override { return ctx_.worlds[node.world].grasp.door >= 0; }
   void expand(const SearchNode& node, std::vector<Expansion>& out) override;
   void superimpose(const PlanStep& step, LayeredMotion& motion, int first, int last) const override;
 
  private:
-  std::shared_ptr<ManipulationContext> ctx_;
-  const MotionGraph& graph_;
-  std::vector<ReleaseRecord> records_;
+  ManipulationContext ctx_;
 };
+
+// Registers sigma_release as "release".
+void register_release_skill(SkillRegistry& registry);
 
 // The torso turn's share left at frame k of n as the release eases it out.
 inline double release_torso_share(int k, int n) {

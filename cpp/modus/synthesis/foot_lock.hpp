@@ -4,8 +4,8 @@
 // when heel and toe pins disagreed: left for later.)
 #pragma once
 
+#include "modus/motion/foot_slide_meter.hpp"
 #include "modus/motion/motion.hpp"
-#include "modus/quality/motion_quality.hpp"
 
 namespace modus {
 

@@ -77,11 +77,24 @@ void append_step_frames(const Database& db, const MotionGraph& graph, const Plan
   }
 }
 
-SynthesizedMotion synthesize_plan(const Database& db, const MotionGraph& graph, const PlanResult& plan,
-                                  const GroundPose& start) {
+Motion step_base(const Database& db, const MotionGraph& graph, const PlanStep& step, const GroundPose& step_start) {
+  Motion m = node_frame(db, graph, graph.edges[step.edge].from, step_start);
+  append_step_frames(db, graph, step, m);
+  return m;
+}
+
+Motion hold_base(const Database& db, const MotionGraph& graph, int graph_node, const GroundPose& pose, int frames) {
+  Motion m = node_frame(db, graph, graph_node, pose);
+  PlanStep hold;
+  hold.frames = frames;
+  append_step_frames(db, graph, hold, m);
+  return m;
+}
+
+SynthesizedMotion synthesize_plan(const Database& db, const MotionGraph& graph, const PlanResult& plan) {
   SynthesizedMotion out;
   // Frame 0: the start node's own frame, placed at the start pose.
-  out.motion = node_frame(db, graph, plan.start_node, start);
+  out.motion = node_frame(db, graph, plan.start_node, plan.start);
   out.step_of_frame.push_back(-1);
   for (size_t s = 0; s < plan.steps.size(); ++s) {
     const PlanStep& step = plan.steps[s];

@@ -1,11 +1,11 @@
-// The environment: boxes standing on the floor (walls are boxes too), doors, optional floor
-// bounds, the start pose and the goal region. Plain data; parsing is in scene_json.
+// The environment a plan runs in: boxes standing on the floor (walls are boxes too), doors and
+// optional floor bounds. Plain data; where the character starts and is to go is the query's
+// (planner/plan_query.hpp), and parsing is in io/scene_json.
 #pragma once
 
 #include <string>
 #include <vector>
 
-#include "modus/core/math.hpp"
 #include "modus/world/box.hpp"
 #include "modus/world/door.hpp"
 
@@ -17,8 +17,6 @@ struct Scene {
   std::vector<Door> doors;  // their leaves move: not in boxes
   bool has_bounds = false;
   double min_x = 0, min_z = 0, max_x = 0, max_z = 0;
-  GroundPose start;
-  double goal_x = 0, goal_z = 0, goal_radius = 0.25;
 
   bool inside_bounds(double x, double z, double margin) const;
 };

@@ -8,7 +8,7 @@ using namespace modus;
 
 namespace {
 
-const Skeleton& cmu() { return test::default_session().database().skeleton; }
+const Skeleton& cmu() { return test::character().database().skeleton; }
 
 // The CMU skeleton with every joint renamed.
 Skeleton renamed(const std::function<std::string(const std::string&)>& rename) {

@@ -10,21 +10,21 @@ using namespace modus;
 
 TEST_CASE("self-collision: arms against torso and legs, none in the database's own motion") {
   const PlanningSession& s = test::default_session();
-  const Skeleton& sk = s.database().skeleton;
-  const std::vector<CapsulePair> pairs = self_collision_pairs(sk, s.joints(), s.body());
+  const Skeleton& sk = s.character().database().skeleton;
+  const std::vector<CapsulePair> pairs = self_collision_pairs(sk, s.character().joints(), s.character().body());
   CHECK(pairs.size() >= 8);
   for (const CapsulePair& p : pairs) {
-    const std::string arm = sk.joints[s.body().capsules[p.a].joint_a].name;
+    const std::string arm = sk.joints[s.character().body().capsules[p.a].joint_a].name;
     CHECK((arm.find("Arm") != std::string::npos || arm.find("Hand") != std::string::npos));
   }
   std::vector<Vec3> wp(sk.size()), points;
   std::vector<Quat> wr(sk.size());
   int frames = 0, hits = 0;
-  for (const Clip& c : s.database().clips)
+  for (const Clip& c : s.character().database().clips)
     for (int f = 0; f < c.motion.frames(); ++f, ++frames) {
       forward_kinematics(sk, c.motion.root_positions[f], c.motion.pose(f), wp.data(), wr.data());
-      capsule_points(sk, s.body(), wp.data(), wr.data(), points);
-      hits += self_collision(s.body(), pairs, points) >= 0;
+      capsule_points(sk, s.character().body(), wp.data(), wr.data(), points);
+      hits += self_collision(s.character().body(), pairs, points) >= 0;
     }
   CHECK(frames > 1000);
   CHECK(hits == 0);
@@ -32,9 +32,9 @@ TEST_CASE("self-collision: arms against torso and legs, none in the database's o
 
 TEST_CASE("self-collision: a forearm folded into the belly is found") {
   const PlanningSession& s = test::default_session();
-  const Skeleton& sk = s.database().skeleton;
-  const Motion& m = s.database().clips[0].motion;
-  const ArmChain arm = arm_chain(sk, s.joints(), Side::Right);
+  const Skeleton& sk = s.character().database().skeleton;
+  const Motion& m = s.character().database().clips[0].motion;
+  const ArmChain arm = arm_chain(sk, s.character().joints(), Side::Right);
   std::vector<Vec3> wp(sk.size()), points;
   std::vector<Quat> wr(sk.size());
   forward_kinematics(sk, m.root_positions[0], m.pose(0), wp.data(), wr.data());
@@ -45,8 +45,9 @@ TEST_CASE("self-collision: a forearm folded into the belly is found") {
   REQUIRE(ik.status != IkStatus::Unreachable);
   set_arm_pose(arm, ik, pose.data());
   forward_kinematics(sk, m.root_positions[0], pose.data(), wp.data(), wr.data());
-  capsule_points(sk, s.body(), wp.data(), wr.data(), points);
-  CHECK(self_collision(s.body(), self_collision_pairs(sk, s.joints(), s.body()), points) >= 0);
+  capsule_points(sk, s.character().body(), wp.data(), wr.data(), points);
+  CHECK(self_collision(s.character().body(), self_collision_pairs(sk, s.character().joints(), s.character().body()),
+                       points) >= 0);
 }
 
 TEST_CASE("segment distance agrees with sampling") {

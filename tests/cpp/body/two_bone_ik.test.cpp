@@ -40,7 +40,7 @@ TEST_CASE("two-bone IK reaches reachable targets and keeps the end orientation")
     other[0] = pose[0];
     std::vector<Vec3> p(4), goal(4);
     std::vector<Quat> r(4), r_before(4);
-    forward_kinematics(s, Vec3::Zero(), other.data(), goal.data());
+    forward_kinematics(s, Vec3::Zero(), other.data(), goal.data(), r.data());
     forward_kinematics(s, Vec3::Zero(), pose.data(), p.data(), r_before.data());
     solve_two_bone_ik(s, Vec3::Zero(), pose.data(), 3, goal[3]);
     forward_kinematics(s, Vec3::Zero(), pose.data(), p.data(), r.data());
@@ -55,8 +55,9 @@ TEST_CASE("two-bone IK stretches toward targets out of reach") {
   const Skeleton s = leg();
   std::vector<Quat> pose(4, Quat::Identity());
   std::vector<Vec3> p(4);
+  std::vector<Quat> w(4);
   solve_two_bone_ik(s, Vec3::Zero(), pose.data(), 3, Vec3(0.1, -2.0, 0.3));
-  forward_kinematics(s, Vec3::Zero(), pose.data(), p.data());
+  forward_kinematics(s, Vec3::Zero(), pose.data(), p.data(), w.data());
   const Vec3 dir = (Vec3(0.1, -2.0, 0.3) - p[1]).normalized();
   CHECK((p[3] - p[1]).normalized().dot(dir) > 0.999);
 }

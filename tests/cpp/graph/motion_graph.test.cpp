@@ -32,10 +32,10 @@ std::vector<char> reachable(const MotionGraph& g, bool reverse) {
 
 TEST_CASE("foot plants alternate at a walking cadence on every default clip") {
   const PlanningSession& s = test::default_session();
-  const FootJoints feet = s.joints().feet();
-  for (const Clip& clip : s.database().clips) {
+  const FootJoints feet = s.character().joints().feet();
+  for (const Clip& clip : s.character().database().clips) {
     INFO(clip.name);
-    const auto plants = detect_foot_plants(s.database().skeleton, clip.motion, feet, {});
+    const auto plants = detect_foot_plants(s.character().database().skeleton, clip.motion, feet, {});
     REQUIRE(plants.size() >= 4);
     for (size_t i = 1; i < plants.size(); ++i) {
       CHECK(plants[i].side != plants[i - 1].side);
@@ -53,7 +53,7 @@ TEST_CASE("foot plants alternate at a walking cadence on every default clip") {
 }
 
 TEST_CASE("the motion graph is strongly connected") {
-  const MotionGraph& g = test::default_session().graph();
+  const MotionGraph& g = test::character().graph();
   REQUIRE(g.nodes.size() >= 10);
   for (bool reverse : {false, true}) {
     const auto seen = reachable(g, reverse);
@@ -63,7 +63,7 @@ TEST_CASE("the motion graph is strongly connected") {
 
 TEST_CASE("every transition joins like features under the threshold") {
   const PlanningSession& s = test::default_session();
-  const MotionGraph& g = s.graph();
+  const MotionGraph& g = s.character().graph();
   int transitions = 0;
   for (const GraphEdge& e : g.edges) {
     const Segment& seg = g.segments[e.segment];
@@ -73,8 +73,9 @@ TEST_CASE("every transition joins like features under the threshold") {
     if (same_place) continue;
     transitions++;
     // Recomputed from the clips: the distance between the node's pose and the segment's first pose.
-    const double d = pose_distance(s.database().skeleton, s.database().clips[from.clip].motion, from.frame,
-                                   s.database().clips[seg.clip].motion, seg.first_frame, g.params.window_frames);
+    const double d =
+        pose_distance(s.character().database().skeleton, s.character().database().clips[from.clip].motion, from.frame,
+                      s.character().database().clips[seg.clip].motion, seg.first_frame, g.params.window_frames);
     CHECK(d < g.params.transition_threshold_m);
     CHECK(d == Approx(e.transition_cost));
     // The edge arrives where its segment ends, at a node of the opposite foot.
@@ -86,11 +87,12 @@ TEST_CASE("every transition joins like features under the threshold") {
 
 TEST_CASE("random walks through the graph are continuous: no pops at transitions") {
   const PlanningSession& s = test::default_session();
-  const MotionGraph& g = s.graph();
+  const MotionGraph& g = s.character().graph();
   double source_max_speed = 0.0;
-  for (const Clip& c : s.database().clips)
+  for (const Clip& c : s.character().database().clips)
     source_max_speed = std::max(
-        source_max_speed, measure_quality(s.database().skeleton, s.foot_slide_meter(), c.motion).max_joint_speed_mps);
+        source_max_speed, measure_quality(s.character().database().skeleton, s.character().foot_slide_meter(), c.motion)
+                              .max_joint_speed_mps);
   for (uint64_t seed = 1; seed <= 10; ++seed) {
     Random rng(seed);
     PlanResult walk;
@@ -116,8 +118,8 @@ TEST_CASE("random walks through the graph are continuous: no pops at transitions
       at = origin.compose(vt.root.back());
       node = g.edges[e].to;
     }
-    const Motion m = synthesize_plan(s.database(), g, walk, GroundPose{}).motion;
-    const QualityReport q = measure_quality(s.database().skeleton, s.foot_slide_meter(), m);
+    const Motion m = synthesize_plan(s.character().database(), g, walk).motion;
+    const QualityReport q = measure_quality(s.character().database().skeleton, s.character().foot_slide_meter(), m);
     INFO("seed " << seed << ", " << transitions << " transitions");
     CHECK(q.max_joint_speed_mps < 1.25 * source_max_speed);
     CHECK(q.max_root_step_m < 0.05);  // 3 m/s at 60 Hz

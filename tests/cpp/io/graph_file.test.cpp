@@ -25,9 +25,9 @@ void require_same_track(const SegmentTrack& a, const SegmentTrack& b) {
 
 TEST_CASE("graph file: save then load gives an identical graph") {
   const PlanningSession& s = test::default_session();
-  const MotionGraph& g = s.graph();
-  const std::vector<uint8_t> bytes = save_graph(g, s.database());
-  const MotionGraph h = load_graph(bytes, "g.bin", s.database(), s.body());
+  const MotionGraph& g = s.character().graph();
+  const std::vector<uint8_t> bytes = save_graph(g, s.character().database());
+  const MotionGraph h = load_graph(bytes, "g.bin", s.character().database(), s.character().body());
   REQUIRE(h.nodes.size() == g.nodes.size());
   for (size_t i = 0; i < g.nodes.size(); ++i) {
     CHECK(h.nodes[i].clip == g.nodes[i].clip);
@@ -57,14 +57,14 @@ TEST_CASE("graph file: save then load gives an identical graph") {
   CHECK(h.stats.deformations_rejected == g.stats.deformations_rejected);
   CHECK(h.feet.heel[1] == g.feet.heel[1]);
   // Saving the loaded graph gives the same bytes.
-  CHECK(save_graph(h, s.database()) == bytes);
+  CHECK(save_graph(h, s.character().database()) == bytes);
 }
 
 TEST_CASE("graph file: wrong files are refused with a reason") {
   const PlanningSession& s = test::default_session();
-  std::vector<uint8_t> bytes = save_graph(s.graph(), s.database());
+  std::vector<uint8_t> bytes = save_graph(s.character().graph(), s.character().database());
   auto error_of = [&](const std::vector<uint8_t>& b) {
-    return test::input_error_of([&] { load_graph(b, "g.bin", s.database(), s.body()); });
+    return test::input_error_of([&] { load_graph(b, "g.bin", s.character().database(), s.character().body()); });
   };
   CHECK_THAT(error_of({'n', 'o', 'p', 'e', 0, 0, 0, 0, 0, 0, 0, 0}), Catch::Contains("not a Modus graph file"));
   CHECK_THAT(error_of(std::vector<uint8_t>(bytes.begin(), bytes.begin() + bytes.size() / 2)), Catch::Contains("g.bin"));

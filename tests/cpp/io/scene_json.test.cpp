@@ -9,24 +9,29 @@ using namespace modus;
 
 namespace {
 std::string error_of(const std::string& text) {
-  return test::input_error_of([&] { parse_scene_json(text, "s.json"); });
+  return test::input_error_of([&] { test::parse_scene(text, "s.json"); });
 }
 const char* kMinimal = R"({"start": {"position": [0, 0]}, "goal": {"position": [1, 2]}})";
 }  // namespace
 
 TEST_CASE("scene: shipped scenes load") {
-  const Scene c = test::load_scene("corridor");
+  const Scene c = test::load_scene("corridor").scene;
   CHECK(c.boxes.size() == 6);
-  const Scene o = test::load_scene("obstacles");
-  CHECK(o.boxes.size() >= 8);
-  CHECK(o.has_bounds);
-  CHECK(o.start.heading == Approx(kPi / 4));
+  const SceneFile o = test::load_scene("obstacles");
+  CHECK(o.scene.boxes.size() >= 8);
+  CHECK(o.scene.has_bounds);
+  CHECK(o.query.start.pose.heading == Approx(kPi / 4));
+  CHECK(o.query.start.graph_node == -1);  // the seed picks it
+  CHECK_FALSE(o.task);                    // locomotion only
+  CHECK(test::load_scene("door").task->modes.size() == 5);
 }
 
 TEST_CASE("scene: a wall is a box from 'from' to 'to'") {
-  const Scene s = parse_scene_json(
-      R"({"walls": [{"from": [0, 0], "to": [0, 4], "thickness": 0.2}], "start": {"position": [5, 5]}, "goal": {"position": [6, 6]}})",
-      "s.json");
+  const Scene s =
+      test::parse_scene(
+          R"({"walls": [{"from": [0, 0], "to": [0, 4], "thickness": 0.2}], "start": {"position": [5, 5]}, "goal": {"position": [6, 6]}})",
+          "s.json")
+          .scene;
   REQUIRE(s.boxes.size() == 1);
   const Box& w = s.boxes[0];
   CHECK(w.squared_distance({0, 1, 2}) == 0.0);
@@ -37,10 +42,10 @@ TEST_CASE("scene: a wall is a box from 'from' to 'to'") {
 }
 
 TEST_CASE("scene: defaults") {
-  const Scene s = parse_scene_json(kMinimal, "s.json");
-  CHECK(s.goal_radius == Approx(0.25));
-  CHECK(s.boxes.empty());
-  CHECK_FALSE(s.has_bounds);
+  const SceneFile f = test::parse_scene(kMinimal, "s.json");
+  CHECK(f.query.goal.radius == Approx(0.25));
+  CHECK(f.scene.boxes.empty());
+  CHECK_FALSE(f.scene.has_bounds);
 }
 
 TEST_CASE("scene: errors name the field") {
@@ -69,4 +74,15 @@ TEST_CASE("scene: errors name the field") {
              Catch::Contains("'goal.radius'"));
   CHECK_THAT(error_of(R"({"start": {"position": [1e300, 0]}, "goal": {"position": [1, 2]}})"),
              Catch::Contains("out of range"));
+}
+
+TEST_CASE("scene: errors name the line of the field, or of the object it is missing from") {
+  const std::string text =
+      "{\n  \"start\": {\"position\": [0, 0]},\n  \"goal\": {\"position\": [1, 2]},\n"
+      "  \"doors\": [\n    {\"center\": [0, 0]},\n    {\"center\": [2, 0],\n"
+      "     \"width\": -1}\n  ],\n  \"boxes\": [{\"size\": [1, 1]}]\n}";
+  CHECK_THAT(error_of(text), Catch::StartsWith("s.json:9: field 'boxes[0].center' is missing"));
+  std::string fixed = text;
+  fixed.replace(fixed.find("{\"size\""), 1, "{\"center\": [5, 5], ");
+  CHECK_THAT(error_of(fixed), Catch::StartsWith("s.json:7: field 'doors[1].width' must be positive"));
 }

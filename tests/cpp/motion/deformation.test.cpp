@@ -9,9 +9,9 @@ using namespace modus;
 
 TEST_CASE("deformation: zero leaves the frames, small angles fan the path out") {
   const PlanningSession& s = test::default_session();
-  const MotionGraph& g = s.graph();
+  const MotionGraph& g = s.character().graph();
   const Segment& seg = g.segments[0];
-  const Motion& clip = s.database().clips[seg.clip].motion;
+  const Motion& clip = s.character().database().clips[seg.clip].motion;
   const Motion same = deform_segment(clip, seg.first_frame, seg.last_frame, 0.0);
   REQUIRE(same.frames() == seg.last_frame - seg.first_frame + 1);
   for (int f = 0; f < same.frames(); ++f)
@@ -34,27 +34,27 @@ TEST_CASE("deformation: zero leaves the frames, small angles fan the path out") 
 
 TEST_CASE("deformation: quality grows with the angle") {
   const PlanningSession& s = test::default_session();
-  const MotionGraph& g = s.graph();
+  const MotionGraph& g = s.character().graph();
   for (const Segment& seg : g.segments) {
-    const Motion& clip = s.database().clips[seg.clip].motion;
+    const Motion& clip = s.character().database().clips[seg.clip].motion;
     const Motion original = deform_segment(clip, seg.first_frame, seg.last_frame, 0.0);
     double previous = 0.0;
-    CHECK(deformation_quality(s.database().skeleton, g.feet, original, original) == 0.0);
+    CHECK(deformation_quality(s.character().database().skeleton, g.feet, original, original) == 0.0);
     for (double deg : {0.05, 0.1, 0.2, 0.4, 0.8}) {
       for (double sign : {-1.0, 1.0}) {
         const double q =
-            deformation_quality(s.database().skeleton, g.feet, original,
+            deformation_quality(s.character().database().skeleton, g.feet, original,
                                 deform_segment(clip, seg.first_frame, seg.last_frame, deg_to_rad(sign * deg)));
         CHECK(q > previous);
       }
-      previous = deformation_quality(s.database().skeleton, g.feet, original,
+      previous = deformation_quality(s.character().database().skeleton, g.feet, original,
                                      deform_segment(clip, seg.first_frame, seg.last_frame, deg_to_rad(deg)));
     }
   }
 }
 
 TEST_CASE("deformation: every kept deformation is under the quality threshold, most are kept") {
-  const MotionGraph& g = test::default_session().graph();
+  const MotionGraph& g = test::character().graph();
   int kept = 0;
   for (const Segment& seg : g.segments)
     for (const SegmentDeformation& d : seg.deformations) {
@@ -71,8 +71,9 @@ TEST_CASE("deformation: every kept deformation is under the quality threshold, m
 
 TEST_CASE("deformation: a tight threshold rejects more") {
   const PlanningSession& s = test::default_session();
-  GraphParams tight = s.graph().params;
+  GraphParams tight = s.character().graph().params;
   tight.deformation_quality_max_m2 = 1e-5;
-  const MotionGraph g = build_motion_graph(s.database(), s.body(), s.joints().feet(), tight);
-  CHECK(g.stats.deformations_rejected > s.graph().stats.deformations_rejected);
+  const MotionGraph g =
+      build_motion_graph(s.character().database(), s.character().body(), s.character().joints().feet(), tight);
+  CHECK(g.stats.deformations_rejected > s.character().graph().stats.deformations_rejected);
 }

@@ -27,7 +27,8 @@ TEST_CASE("fk: rest pose adds offsets") {
   const Skeleton s = chain();
   const Quat r[3] = {Quat::Identity(), Quat::Identity(), Quat::Identity()};
   Vec3 p[3];
-  forward_kinematics(s, Vec3(1, 2, 3), r, p);
+  Quat w[3];
+  forward_kinematics(s, Vec3(1, 2, 3), r, p, w);
   CHECK((p[0] - Vec3(1, 2, 3)).norm() < 1e-12);
   CHECK((p[1] - Vec3(1, 3, 3)).norm() < 1e-12);
   CHECK((p[2] - Vec3(1.5, 3, 3)).norm() < 1e-12);
@@ -36,20 +37,21 @@ TEST_CASE("fk: rest pose adds offsets") {
 TEST_CASE("fk: hand-computed rotated poses") {
   const Skeleton s = chain();
   Vec3 p[3];
+  Quat w[3];
   SECTION("root turned 90 degrees about +Z moves the chain to -X") {
     const Quat r[3] = {about(Vec3::UnitZ(), 90), Quat::Identity(), Quat::Identity()};
-    forward_kinematics(s, Vec3::Zero(), r, p);
+    forward_kinematics(s, Vec3::Zero(), r, p, w);
     CHECK((p[1] - Vec3(-1, 0, 0)).norm() < 1e-12);
     CHECK((p[2] - Vec3(-1, 0.5, 0)).norm() < 1e-12);
   }
   SECTION("a turned 90 degrees about +Y points b to -Z") {
     const Quat r[3] = {Quat::Identity(), about(Vec3::UnitY(), 90), Quat::Identity()};
-    forward_kinematics(s, Vec3::Zero(), r, p);
+    forward_kinematics(s, Vec3::Zero(), r, p, w);
     CHECK((p[2] - Vec3(0, 1, -0.5)).norm() < 1e-12);
   }
   SECTION("rotations compose down the chain") {
     const Quat r[3] = {about(Vec3::UnitY(), 90), about(Vec3::UnitY(), 90), Quat::Identity()};
-    forward_kinematics(s, Vec3::Zero(), r, p);
+    forward_kinematics(s, Vec3::Zero(), r, p, w);
     CHECK((p[2] - Vec3(-0.5, 1, 0)).norm() < 1e-12);
   }
 }

@@ -28,10 +28,8 @@ class JumpSkill : public Skill {
     calls++;
     Expansion x;
     x.graph_node = n.graph_node;
-    x.pose = {x_, z_, n.pose.heading};
+    x.pose = {x_, z_, n.pose.heading};  // no frames of its own: the planner tests its end pose for the goal
     x.cost = cost_;
-    x.closest_m = planar_length(x_ - gx_, z_ - gz_);
-    x.goal_frames = x.closest_m <= 0.25 ? 0 : -1;
     x.step.origin = n.pose;
     out.push_back(x);
   }
@@ -43,14 +41,11 @@ class JumpSkill : public Skill {
   double gx_ = 0, gz_ = 0;
 };
 
-PlanRequest request_for(const Scene& scene, uint64_t seed) {
-  PlanRequest r;
-  r.start = scene.start;
-  r.goal_x = scene.goal_x;
-  r.goal_z = scene.goal_z;
-  r.goal_radius = scene.goal_radius;
-  r.seed = seed;
-  return r;
+// A scene file's query, starting in the graph node the seed picks.
+PlanQuery query_for(const SceneFile& f, uint64_t seed) {
+  PlanQuery q = f.query;
+  q.start.graph_node = start_node_for_seed(test::character().graph(), seed);
+  return q;
 }
 
 std::vector<std::string> mode_sequence(const Task& task, const PlanResult& r) {
@@ -70,33 +65,49 @@ Task door_like_task(bool reach_may_release_directly) {
   return t;
 }
 
+// A pen round the goal with a slit too narrow for the body (0.42 m: open on the heuristic's
+// floor grid, which keeps 0.15 m from walls): the search can never succeed.
+SceneFile hopeless_pen() {
+  SceneFile pen = test::load_scene("obstacles");
+  pen.scene.boxes.clear();
+  pen.scene.max_x = pen.scene.max_z = 11.0;  // room outside the slit
+  auto wall = [&](double cx, double cz, double hx, double yaw) {
+    Box b;
+    b.center_x = cx, b.center_z = cz, b.half_x = hx, b.half_z = 0.05, b.height = 2;
+    b.set_yaw(yaw);
+    b.name = "pen";
+    pen.scene.boxes.push_back(b);
+  };
+  wall(9.0, 8.2, 0.9, 0), wall(9.0, 9.8, 0.9, 0), wall(8.2, 9.0, 0.9, kPi / 2), wall(9.8, 9.37, 0.7, kPi / 2);
+  return pen;
+}
+
 }  // namespace
 
 TEST_CASE("tau: a reach is always followed by its manipulation") {
-  PlanningSession& s = test::default_session();
-  const Scene scene = test::load_scene("obstacles");
-  const PlanRequest req = request_for(scene, 1);
-  LocomotionSkill locomotion(s.graph(), scene, req);
+  const SceneFile f = test::load_scene("obstacles");
+  test::SkillSetup setup(f.scene);
+  LocomotionSkill locomotion(setup.context());
   // Reaching jumps to a free spot half way; opening stays near it; releasing lands in the goal.
   JumpSkill reach("reach", 5.0, 7.6, 0.1), open("open", 5.1, 7.7, 0.1), release("release", 9.0, 9.0, 0.1);
-  for (JumpSkill* k : {&reach, &open, &release}) k->set_goal(scene.goal_x, scene.goal_z);
+  for (JumpSkill* k : {&reach, &open, &release}) k->set_goal(f.query.goal.x, f.query.goal.z);
   const std::vector<Skill*> skills = {&locomotion, &reach, &open, &release};
 
   SECTION("with tau as the task says: reach, open, release") {
     const Task task = door_like_task(false);
-    const PlanResult r = plan_multimodal(skills, task, s.graph(), scene, req);
+    const PlanResult r = plan_multimodal(skills, task, f.scene, query_for(f, 1));
     REQUIRE(r.success);
     CHECK(mode_sequence(task, r) == std::vector<std::string>{"reach", "open", "locomotion"});
   }
   SECTION("a tau that lets reach release at once: the cheaper, inconsistent plan wins") {
     const Task task = door_like_task(true);
-    const PlanResult r = plan_multimodal(skills, task, s.graph(), scene, req);
+    const PlanResult r = plan_multimodal(skills, task, f.scene, query_for(f, 1));
     REQUIRE(r.success);
     CHECK(mode_sequence(task, r) == std::vector<std::string>{"reach", "locomotion"});
   }
   SECTION("every step's mode is one tau allows after the previous") {
     const Task task = door_like_task(false);
-    const PlanResult r = plan_multimodal(skills, task, s.graph(), scene, req);
+    const PlanResult r = plan_multimodal(skills, task, f.scene, query_for(f, 1));
     int mode = task.start_mode;
     for (const PlanStep& step : r.steps) {
       CHECK(std::find(task.next[mode].begin(), task.next[mode].end(), step.mode) != task.next[mode].end());
@@ -107,18 +118,17 @@ TEST_CASE("tau: a reach is always followed by its manipulation") {
 }
 
 TEST_CASE("lambda: the fast test keeps expensive skills from running far from their object") {
-  PlanningSession& s = test::default_session();
-  const Scene scene = test::load_scene("obstacles");
-  PlanRequest req = request_for(scene, 2);
-  LocomotionSkill locomotion(s.graph(), scene, req);
+  const SceneFile f = test::load_scene("obstacles");
+  test::SkillSetup setup(f.scene);
+  LocomotionSkill locomotion(setup.context());
   // Only within 1.5 m of the goal may this skill act (it goes nowhere useful: a dead end).
   JumpSkill probe("probe", 0.5, 0.5, 100.0, 1.5);
-  probe.set_goal(scene.goal_x, scene.goal_z);
+  probe.set_goal(f.query.goal.x, f.query.goal.z);
   Task task;
   task.modes = {"locomotion", "probed"};
   task.next = {{0, 1}, {}};
   task.skills = {{"locomotion", {0}, 0}, {"probe", {0}, 1}};
-  const PlanResult r = plan_multimodal({&locomotion, &probe}, task, s.graph(), scene, req);
+  const PlanResult r = plan_multimodal({&locomotion, &probe}, task, f.scene, query_for(f, 2));
   REQUIRE(r.success);
   CHECK(r.activation_refusals > 0);
   CHECK(probe.calls < r.expansions);
@@ -127,14 +137,25 @@ TEST_CASE("lambda: the fast test keeps expensive skills from running far from th
   CHECK(probe.calls + r.activation_refusals == r.expansions);
 }
 
+TEST_CASE("the search takes one skill per skill of the task, and the start's graph node") {
+  const SceneFile f = test::load_scene("obstacles");
+  test::SkillSetup setup(f.scene);
+  LocomotionSkill locomotion(setup.context());
+  JumpSkill other("probe", 0, 0, 1);
+  CHECK_THROWS_AS(MultimodalSearch({&locomotion, &locomotion}, locomotion_task(), f.scene, query_for(f, 1)),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(MultimodalSearch({&other}, locomotion_task(), f.scene, query_for(f, 1)), std::invalid_argument);
+  CHECK_THROWS_AS(MultimodalSearch({&locomotion}, locomotion_task(), f.scene, f.query), std::invalid_argument);
+}
+
 TEST_CASE("grid culling caps the nodes per floor cell, mode and heading quadrant") {
-  PlanningSession& s = test::default_session();
-  const Scene scene = test::load_scene("corridor");
-  PlanRequest req = request_for(scene, 1);
-  req.cull_max_nodes = 3;
-  req.cull_cell_m = 0.5;
-  LocomotionSkill locomotion(s.graph(), scene, req);
-  const PlanResult r = plan_multimodal({&locomotion}, locomotion_task(), s.graph(), scene, req);
+  const SceneFile f = test::load_scene("corridor");
+  test::SkillSetup setup(f.scene);
+  LocomotionSkill locomotion(setup.context());
+  SearchParams params;
+  params.cull_max_nodes = 3;
+  params.cull_cell_m = 0.5;
+  const PlanResult r = plan_multimodal({&locomotion}, locomotion_task(), f.scene, query_for(f, 1), {}, params);
   CHECK(r.culled_nodes > 0);
   std::map<std::tuple<long, long, int>, int> per_cell;
   for (const PlanTreeNode& n : r.tree)
@@ -144,56 +165,42 @@ TEST_CASE("grid culling caps the nodes per floor cell, mode and heading quadrant
 }
 
 TEST_CASE("budgets and cancellation stop the search in time") {
-  PlanningSession& s = test::default_session();
-  // A pen round the goal with a slit too narrow for the body (0.42 m: open on the heuristic's
-  // floor grid, which keeps 0.15 m from walls): the search can never succeed.
-  Scene pen = test::load_scene("obstacles");
-  pen.boxes.clear();
-  pen.max_x = pen.max_z = 11.0;  // room outside the slit
-  auto wall = [&](double cx, double cz, double hx, double yaw) {
-    Box b;
-    b.center_x = cx, b.center_z = cz, b.half_x = hx, b.half_z = 0.05, b.height = 2;
-    b.set_yaw(yaw);
-    b.name = "pen";
-    pen.boxes.push_back(b);
-  };
-  wall(9.0, 8.2, 0.9, 0), wall(9.0, 9.8, 0.9, 0), wall(8.2, 9.0, 0.9, kPi / 2), wall(9.8, 9.37, 0.7, kPi / 2);
+  const SceneFile pen = hopeless_pen();
+  test::SkillSetup setup(pen.scene);
+  LocomotionSkill locomotion(setup.context());
   using Clock = std::chrono::steady_clock;
   SECTION("time limit") {
-    PlanRequest req = request_for(pen, 1);
-    req.time_limit_s = 0.2;
-    LocomotionSkill locomotion(s.graph(), pen, req);
+    PlanBudget budget;
+    budget.time_limit_s = 0.2;
     const auto t0 = Clock::now();
-    const PlanResult r = plan_multimodal({&locomotion}, locomotion_task(), s.graph(), pen, req);
+    const PlanResult r = plan_multimodal({&locomotion}, locomotion_task(), pen.scene, query_for(pen, 1), budget);
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     CHECK_FALSE(r.success);
     CHECK_THAT(r.reason, Catch::Contains("time limit"));
     CHECK(ms < 200 + 50);
   }
   SECTION("cancellation") {
-    PlanRequest req = request_for(pen, 1);
+    PlanBudget budget;
     const auto t0 = Clock::now();
     Clock::time_point cancelled_at;
     bool flag = false;
-    req.cancelled = [&] {
+    budget.cancelled = [&] {
       if (!flag && Clock::now() - t0 > std::chrono::milliseconds(100)) flag = true, cancelled_at = Clock::now();
       return flag;
     };
-    LocomotionSkill locomotion(s.graph(), pen, req);
-    const PlanResult r = plan_multimodal({&locomotion}, locomotion_task(), s.graph(), pen, req);
+    const PlanResult r = plan_multimodal({&locomotion}, locomotion_task(), pen.scene, query_for(pen, 1), budget);
     const double after_ms = std::chrono::duration<double, std::milli>(Clock::now() - cancelled_at).count();
     CHECK_FALSE(r.success);
     CHECK(r.reason == "cancelled");
     CHECK(after_ms < 50);
   }
   SECTION("progress is reported while the search runs") {
-    PlanRequest req = request_for(pen, 1);
-    req.time_limit_s = 0.5;
-    req.progress_interval_ms = 50;
+    PlanBudget budget;
+    budget.time_limit_s = 0.5;
+    budget.progress_interval_ms = 50;
     std::vector<PlanProgress> seen;
-    req.progress = [&](const PlanProgress& p) { seen.push_back(p); };
-    LocomotionSkill locomotion(s.graph(), pen, req);
-    plan_multimodal({&locomotion}, locomotion_task(), s.graph(), pen, req);
+    budget.progress = [&](const PlanProgress& p) { seen.push_back(p); };
+    plan_multimodal({&locomotion}, locomotion_task(), pen.scene, query_for(pen, 1), budget);
     REQUIRE(seen.size() >= 3);
     for (size_t i = 1; i < seen.size(); ++i) CHECK(seen[i].expansions >= seen[i - 1].expansions);
     CHECK(seen.back().best_distance_m > 0.25);
@@ -201,85 +208,13 @@ TEST_CASE("budgets and cancellation stop the search in time") {
 }
 
 TEST_CASE("anytime: more solutions while budget remains, best first") {
-  PlanningSession& s = test::default_session();
-  const Scene scene = test::load_scene("narrow");
-  PlanRequest req = request_for(scene, 1);
-  req.max_solutions = 5;
-  LocomotionSkill locomotion(s.graph(), scene, req);
-  const PlanResult r = plan_multimodal({&locomotion}, locomotion_task(), s.graph(), scene, req);
+  const SceneFile f = test::load_scene("narrow");
+  test::SkillSetup setup(f.scene);
+  LocomotionSkill locomotion(setup.context());
+  PlanBudget budget;
+  budget.max_solutions = 5;
+  const PlanResult r = plan_multimodal({&locomotion}, locomotion_task(), f.scene, query_for(f, 1), budget);
   REQUIRE(r.success);
   CHECK(r.solutions.size() == 5);
   for (size_t i = 1; i < r.solutions.size(); ++i) CHECK(r.solutions[i].cost >= r.solutions[i - 1].cost);
-}
-
-namespace {
-
-// An arm layer stand-in: superimposed on the segment it is planned on, it turns the right
-// forearm; it may act once, from locomotion, and leads to the "waved" mode.
-class WaveSkill : public Skill {
- public:
-  explicit WaveSkill(int joint) : joint_(joint) {}
-  std::string name() const override { return "wave"; }
-  Composition composition() const override { return Composition::Superimpose; }
-  void expand(const SearchNode& n, std::vector<Expansion>& out) override {
-    if (n.depth < 3) return;  // only after a few steps of walking
-    seen_time_s = std::max(seen_time_s, n.time_s);
-    Expansion x;
-    x.graph_node = n.graph_node;
-    x.pose = n.pose;
-    x.cost = 0.01;
-    x.step.origin = n.pose;
-    out.push_back(x);
-  }
-  void superimpose(const PlanStep&, LayeredMotion& lm, int first, int last) const override {
-    Motion& m = lm.motion;
-    for (int f = first; f <= last; ++f)
-      m.pose(f)[joint_] = Quat(Eigen::AngleAxisd(1.0, Vec3::UnitY())) * m.pose(f)[joint_];
-    layered_first = first, layered_last = last;
-  }
-  mutable int layered_first = -1, layered_last = -1;
-  double seen_time_s = 0.0;
-
- private:
-  int joint_;
-};
-
-}  // namespace
-
-TEST_CASE("skills: a superimposed partial motion lies on the segment it was planned on") {
-  // A session of its own: the skill registered here must not reach the other tests.
-  const auto own = test::make_default_session();
-  PlanningSession& s = *own;
-  s.set_scene(test::load_scene("obstacles"));
-  const int forearm = s.database().skeleton.find("RightForeArm");
-  WaveSkill* wave = nullptr;
-  s.register_skill("wave", [&](const PlanningSession&, const PlanRequest&) {
-    auto w = std::make_unique<WaveSkill>(forearm);
-    wave = w.get();
-    return w;
-  });
-  // Walk, wave once, walk on to the goal: the goal mode is only reached after a wave.
-  Task task;
-  task.modes = {"locomotion", "waved", "after"};
-  task.next = {{0, 1}, {2}, {2}};
-  task.skills = {{"locomotion", {0}, 0}, {"wave", {0}, 1}, {"locomotion", {1, 2}, 2}};
-  task.goal_mode = 2;
-  s.set_task(task);
-  PlanRequest r;
-  r.goal_x = s.scene().goal_x;
-  r.goal_z = s.scene().goal_z;
-  const PlanOutcome& o = s.plan(r);
-  REQUIRE(o.result.success);
-  REQUIRE(wave != nullptr);
-  // The wave comes between steps of walking, and its layer covers exactly the appended step
-  // before it.
-  REQUIRE(o.modes.size() == 3);
-  CHECK(o.modes == std::vector<std::string>{"locomotion", "waved", "after"});
-  REQUIRE(wave->layered_first > 0);
-  CHECK(o.mode_frames.at("waved") == wave->layered_last - wave->layered_first + 1);
-  for (int f = wave->layered_first; f <= wave->layered_last; ++f) CHECK(o.synthesized.step_of_frame[f] >= 0);
-  CHECK(o.collisions.frames_in_collision == 0);
-  // Tree nodes carry the motion's time: three or more steps of walking take over a second.
-  CHECK(wave->seen_time_s > 1.0);
-  CHECK(wave->seen_time_s < o.duration_s);
 }

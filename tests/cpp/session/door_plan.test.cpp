@@ -3,8 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "modus/io/task_json.hpp"
-#include "modus/session/report_json.hpp"
+#include "modus/io/report_json.hpp"
 #include "test_support.hpp"
 
 using namespace modus;
@@ -14,21 +13,15 @@ namespace {
 void solve_over_seeds(const std::string& name) {
   const auto own = test::make_default_session();  // its own: the task set here stays here
   PlanningSession& s = *own;
-  const std::string path = test::repo_path("assets/scenes/" + name + ".json");
-  const Scene scene = test::load_scene(name);
-  s.set_scene(scene);
-  s.set_task(parse_task_json(test::read_text(path), path, s.skill_names()));
-  const Door& door = scene.doors.at(0);
+  const SceneFile file = test::load_scene(name);
+  test::use_scene(s, file);
+  const Door& door = file.scene.doors.at(0);
   int solved = 0;
   const int seeds = 20;
   for (uint64_t seed = 1; seed <= seeds; ++seed) {
-    PlanRequest req;
-    req.seed = seed;
-    req.goal_x = scene.goal_x;
-    req.goal_z = scene.goal_z;
-    req.goal_radius = scene.goal_radius;
-    req.time_limit_s = 60.0;  // a budget, not a speed test: bench/ measures speed
-    const PlanOutcome& o = s.plan(req);
+    PlanRequest req = test::request_for(file, seed);
+    req.budget.time_limit_s = 60.0;  // a budget, not a speed test: bench/ measures speed
+    const PlanReport& o = s.plan(req);
     INFO(name << " seed " << seed << ": " << o.result.reason);
     if (!o.result.success) continue;
     solved++;
@@ -37,12 +30,12 @@ void solve_over_seeds(const std::string& name) {
     CHECK(o.collisions.self_collision_frames == 0);
     CHECK(o.contact_frames > 10);
     CHECK(o.hand_target_error_m <= 0.01);
-    CHECK(o.goal_error_m <= scene.goal_radius + 1e-9);
+    CHECK(o.goal_error_m <= file.query.goal.radius + 1e-9);
     // The root went through the doorway, and the door was open then; it opened further while held.
-    REQUIRE(std::isfinite(o.door_angle_at_passage[0]));
-    CHECK(o.door_angle_at_passage[0] > deg_to_rad(10.0));
-    CHECK(o.door_max_angle[0] >= o.door_angle_at_passage[0]);
-    CHECK(o.door_max_angle[0] <= door.max_angle + 1e-9);
+    REQUIRE(std::isfinite(o.doors[0].angle_at_passage));
+    CHECK(o.doors[0].angle_at_passage > deg_to_rad(10.0));
+    CHECK(o.doors[0].max_angle >= o.doors[0].angle_at_passage);
+    CHECK(o.doors[0].max_angle <= door.max_angle + 1e-9);
     // The door track: closed until the hand holds it, never closing while held, left where let go.
     const std::vector<double>& angle = o.door_angles[0];
     int first_contact = -1, last_contact = -1;
@@ -56,7 +49,7 @@ void solve_over_seeds(const std::string& name) {
     for (int f = first_contact + 1; f <= last_contact; ++f) CHECK(angle[f] >= angle[f - 1] - 1e-12);
     for (size_t f = last_contact + 1; f < angle.size(); ++f) CHECK(angle[f] == angle[last_contact]);
     // The summary says the same.
-    const nlohmann::json j = plan_summary_json(s);
+    const nlohmann::json j = plan_summary_json(o);
     CHECK(j["passed_doorway"] == true);
     CHECK(j["self_collisions"] == 0);
   }
@@ -75,13 +68,10 @@ TEST_CASE("door among obstacles (paper Figure 6): solved on at least 95 % of 20 
 
 TEST_CASE("door: closed, it is a wall: locomotion alone cannot pass it") {
   PlanningSession& s = test::default_session();
-  Scene scene = test::load_scene("door");
-  s.set_scene(scene);
-  PlanRequest req;
-  req.goal_x = scene.goal_x;
-  req.goal_z = scene.goal_z;
-  req.goal_radius = scene.goal_radius;
-  const PlanOutcome& o = s.plan(req);  // the default task: locomotion only
+  const SceneFile file = test::load_scene("door");
+  s.set_scene(file.scene);
+  s.set_task(locomotion_task());
+  const PlanReport& o = s.plan(test::request_for(file));
   CHECK_FALSE(o.result.success);
   CHECK_THAT(o.result.reason, Catch::Contains("exhausted"));
 }

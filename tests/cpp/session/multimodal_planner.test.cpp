@@ -1,5 +1,5 @@
-#include "modus/planner/multimodal_planner.hpp"
-
+// Locomotion plans through the session, end to end: the shipped scenes over seeds, the
+// independent collision check, and the reasons of unsolvable queries.
 #include <catch2/catch.hpp>
 
 #include "test_support.hpp"
@@ -8,13 +8,9 @@ using namespace modus;
 
 namespace {
 
-PlanRequest request_for(const Scene& scene, uint64_t seed) {
-  PlanRequest r;
-  r.goal_x = scene.goal_x;
-  r.goal_z = scene.goal_z;
-  r.goal_radius = scene.goal_radius;
-  r.seed = seed;
-  r.time_limit_s = 30;
+PlanRequest request_for(const SceneFile& file, uint64_t seed) {
+  PlanRequest r = test::request_for(file, seed);
+  r.budget.time_limit_s = 30;
   return r;
 }
 
@@ -25,14 +21,16 @@ PlanRequest request_for(const Scene& scene, uint64_t seed) {
 TEST_CASE("locomotion plans reach the goal without collisions in the shipped scenes") {
   for (const char* name : {"corridor", "obstacles", "narrow"}) {
     PlanningSession& s = test::default_session();
-    s.set_scene(test::load_scene(name));
+    const SceneFile file = test::load_scene(name);
+    test::use_scene(s, file);
     int solved = 0;
     double slide = 0.0, source_slide = 0.0, source_speed = 0.0;
-    for (const Clip& c : s.database().clips)
+    for (const Clip& c : s.character().database().clips)
       source_speed = std::max(
-          source_speed, measure_quality(s.database().skeleton, s.foot_slide_meter(), c.motion).max_joint_speed_mps);
+          source_speed, measure_quality(s.character().database().skeleton, s.character().foot_slide_meter(), c.motion)
+                            .max_joint_speed_mps);
     for (uint64_t seed = 1; seed <= 20; ++seed) {
-      const PlanOutcome& o = s.plan(request_for(s.scene(), seed));
+      const PlanReport& o = s.plan(request_for(file, seed));
       INFO(name << " seed " << seed << ": " << o.result.reason);
       if (!o.result.success) continue;
       solved++;
@@ -53,10 +51,10 @@ TEST_CASE("locomotion plans reach the goal without collisions in the shipped sce
 
 TEST_CASE("the per-frame collision check sees a box put in the way") {
   PlanningSession& s = test::default_session();
-  Scene open = test::load_scene("obstacles");
-  open.boxes.clear();
-  s.set_scene(open);
-  const PlanOutcome& o = s.plan(request_for(open, 3));
+  SceneFile open = test::load_scene("obstacles");
+  open.scene.boxes.clear();
+  test::use_scene(s, open);
+  const PlanReport& o = s.plan(request_for(open, 3));
   REQUIRE(o.result.success);
   CHECK(o.collisions.frames_in_collision == 0);
   // A box across the middle of the planned path: the independent check must count it.
@@ -67,17 +65,19 @@ TEST_CASE("the per-frame collision check sees a box put in the way") {
   b.half_x = b.half_z = 0.3;
   b.height = 1.0;
   b.name = "probe";
-  Scene blocked = open;
+  Scene blocked = open.scene;
   blocked.boxes.push_back(b);
-  const CollisionReport r =
-      check_collisions(s.database().skeleton, s.joints(), s.body(), blocked, o.synthesized.motion);
+  const CollisionReport r = check_collisions(s.character().database().skeleton, s.character().joints(),
+                                             s.character().body(), blocked, o.motion);
   CHECK(r.frames_in_collision > 10);
   CHECK(r.first_box == "probe");
 }
 
 TEST_CASE("unreachable goals fail with a reason, within the limits") {
   PlanningSession& s = test::default_session();
-  Scene walled = test::load_scene("obstacles");
+  SceneFile file = test::load_scene("obstacles");
+  test::use_scene(s, file);
+  Scene& walled = file.scene;
   walled.max_x = walled.max_z = 11.0;  // room outside the pen
   // A closed pen around the goal.
   for (double yaw : {0.0, kPi / 2}) {
@@ -95,9 +95,9 @@ TEST_CASE("unreachable goals fail with a reason, within the limits") {
   }
   s.set_scene(walled);
   SECTION("walls around the goal are seen before searching") {
-    PlanRequest r = request_for(walled, 1);
-    r.time_limit_s = 2.0;
-    const PlanOutcome& o = s.plan(r);
+    PlanRequest r = request_for(file, 1);
+    r.budget.time_limit_s = 2.0;
+    const PlanReport& o = s.plan(r);
     CHECK_FALSE(o.result.success);
     CHECK_THAT(o.result.reason, Catch::Contains("walls separate it from the start"));
     CHECK(o.result.expansions == 0);
@@ -110,27 +110,27 @@ TEST_CASE("unreachable goals fail with a reason, within the limits") {
     gap.boxes.back().half_x = 0.7;
     gap.boxes.back().center_z = 9.0 + 0.37;
     s.set_scene(gap);
-    PlanRequest r = request_for(gap, 1);
-    r.time_limit_s = 1.0;
-    const PlanOutcome& o = s.plan(r);
+    PlanRequest r = request_for(file, 1);
+    r.budget.time_limit_s = 1.0;
+    const PlanReport& o = s.plan(r);
     CHECK_FALSE(o.result.success);
     CHECK_FALSE(o.result.reason.empty());
     CHECK(o.result.expansions > 0);  // the grid saw the slit, so the search ran
     CHECK(o.result.plan_ms < 1000 + 100);
   }
   SECTION("goal inside a box") {
-    PlanRequest r = request_for(walled, 1);
-    r.goal_x = 2.6;
-    r.goal_z = 2.4;
-    const PlanOutcome& o = s.plan(r);
+    PlanRequest r = request_for(file, 1);
+    r.query.goal.x = 2.6;
+    r.query.goal.z = 2.4;
+    const PlanReport& o = s.plan(r);
     CHECK_FALSE(o.result.success);
     CHECK_THAT(o.result.reason, Catch::Contains("inside boxes[0]"));
   }
   SECTION("expansion limit") {
-    s.set_scene(test::load_scene("obstacles"));
-    PlanRequest r = request_for(walled, 1);
-    r.max_expansions = 10;
-    const PlanOutcome& o = s.plan(r);
+    s.set_scene(test::load_scene("obstacles").scene);
+    PlanRequest r = request_for(file, 1);
+    r.budget.max_expansions = 10;
+    const PlanReport& o = s.plan(r);
     CHECK_FALSE(o.result.success);
     CHECK(o.result.expansions == 10);
     CHECK_THAT(o.result.reason, Catch::Contains("expansion limit"));

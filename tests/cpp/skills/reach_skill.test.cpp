@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "modus/synthesis/motion_synthesis.hpp"
 #include "test_support.hpp"
 
 using namespace modus;
@@ -32,16 +33,13 @@ struct Outcome {
 // Reaches for the handle from the pose held still at several graph nodes (gait phases), with
 // either hand; a success is a valid time-parameterised path ending with the grip on the handle.
 void reach_from_nodes(const Scene& scene, const std::vector<Box>& extra, Outcome& out) {
-  const PlanningSession& s = test::default_session();
-  const ManipulationBody& body = s.manipulation_body();
-  WorldStates worlds(scene);
-  PlanRequest req;
-  for (int node = 0; node < static_cast<int>(s.graph().nodes.size()); node += 3) {
-    req.seed = static_cast<uint64_t>(node + 1);
-    ManipulationContext ctx(body, scene, worlds, req);
-    ctx.set_fps(s.graph().fps);
-    const Motion base = body.hold_base(node, GroundPose{}, 40);
-    std::vector<Box> obstacles = worlds.obstacles(0);
+  const CharacterLibrary& character = test::character();
+  const ManipulationBody& body = character.manipulation_body();
+  for (int node = 0; node < static_cast<int>(character.graph().nodes.size()); node += 3) {
+    test::SkillSetup setup(scene, static_cast<uint64_t>(node + 1));
+    ManipulationContext ctx(setup.context());
+    const Motion base = hold_base(character.database(), character.graph(), node, GroundPose{}, 40);
+    std::vector<Box> obstacles = setup.worlds.obstacles(0);
     obstacles.insert(obstacles.end(), extra.begin(), extra.end());
     out.tried++;
     bool ok = false;

@@ -60,19 +60,19 @@ TEST_CASE("door: push swings the leaf away from the front, pull toward it, about
 }
 
 TEST_CASE("door scene JSON: doors are read with their fields, and bad ones named") {
-  const Scene s = test::load_scene("door");
+  const Scene s = test::load_scene("door").scene;
   REQUIRE(s.doors.size() == 1);
   CHECK(s.doors[0].width == Approx(1.2));
   CHECK(s.doors[0].hinge == HingeSide::Left);
   CHECK(s.doors[0].opens == OpenDirection::Push);
   const std::string base = R"({"start":{"position":[0,0]},"goal":{"position":[1,1]},"doors":[)";
-  CHECK_THAT(test::input_error_of([&] { parse_scene_json(base + R"({"center":[0,0],"hinge":"up"}]})", "s.json"); }),
+  CHECK_THAT(test::input_error_of([&] { test::parse_scene(base + R"({"center":[0,0],"hinge":"up"}]})", "s.json"); }),
              Catch::Contains("doors[0].hinge") && Catch::Contains("'left', 'right'"));
-  CHECK_THAT(test::input_error_of([&] { parse_scene_json(base + R"({"center":[0,0],"width":-1}]})", "s.json"); }),
+  CHECK_THAT(test::input_error_of([&] { test::parse_scene(base + R"({"center":[0,0],"width":-1}]})", "s.json"); }),
              Catch::Contains("doors[0].width"));
   CHECK_THAT(
-      test::input_error_of([&] { parse_scene_json(base + R"({"center":[0,0],"handle_offset":2}]})", "s.json"); }),
+      test::input_error_of([&] { test::parse_scene(base + R"({"center":[0,0],"handle_offset":2}]})", "s.json"); }),
       Catch::Contains("doors[0].handle_offset"));
-  CHECK_THAT(test::input_error_of([&] { parse_scene_json(base + R"({"width":1}]})", "s.json"); }),
+  CHECK_THAT(test::input_error_of([&] { test::parse_scene(base + R"({"width":1}]})", "s.json"); }),
              Catch::Contains("doors[0].center") && Catch::Contains("missing"));
 }

@@ -158,13 +158,17 @@ async function init(manifestUrl, progress) {
   return info;
 }
 
-/** @param {object} scene */
+/**
+ * Gives the planner the scene; answers with the scene as the planner tests it (its boxes,
+ * walls and doors, for drawing) and the task's modes.
+ * @param {object} scene
+ */
 async function setScene(scene) {
   const p = await getPlanner();
   const text = JSON.stringify(scene);
-  checkStatus(p.setScene(text));
+  const { geometry, modes } = parseJsonResult(p.setScene(text), 'setScene');
   sceneText = text;
-  return { result: null };
+  return { result: { geometry, modes } };
 }
 
 /**
@@ -181,7 +185,7 @@ async function plan({ id, x, z, seed = 1, timeLimit = 10 }) {
   const p = await getPlanner();
   const progress = progressReporter(id);
   const limitMs = Math.max(timeLimit * 1000, 1);
-  checkStatus(p.planBegin(x, z, seed, timeLimit));
+  parseJsonResult(p.planBegin(x, z, seed, timeLimit), 'planBegin');
   let summary;
   runningPlan = id;
   try {
@@ -273,10 +277,12 @@ function searchTree(p) {
   const nodes = Array.isArray(tree.nodes) ? tree.nodes : [];
   /** @type {Record<string, number>} */
   const skills = {};
+  // Red for the partial motions that only move the character, blue for those that lay a layer
+  // on it (an arm reaching, a hand on a door): the paper's Figure 3.
   const isLocomotion = nodes.map((node) => {
-    const skill = String(node?.skill ?? node?.mode ?? 'locomotion');
+    const skill = String(node?.skill ?? node?.mode ?? '?');
     skills[skill] = (skills[skill] ?? 0) + 1;
-    return skill === 'locomotion';
+    return node?.layered !== true;
   });
   const moving = isLocomotion.filter(Boolean).length;
   const locomotion = new Float32Array(moving * 4);
@@ -340,7 +346,7 @@ async function loadClips(sources, progress = () => {}, graphFile = null) {
   const built = buildPlanner(M, sources, graphFile, progress);
   let info;
   try {
-    if (sceneText !== null) checkStatus(built.planner.setScene(sceneText));
+    if (sceneText !== null) parseJsonResult(built.planner.setScene(sceneText), 'setScene');
     info = databaseInfo(built, sources, progress);
   } catch (err) {
     if (!isFatal(err)) built.planner.delete();
@@ -375,7 +381,7 @@ async function getPlanner() {
   if (planner) return planner;
   if (clips.length === 0) throw new Error('the planner is not initialised (send init first)');
   const built = buildPlanner(M, clips, graphBytes);
-  if (sceneText !== null) checkStatus(built.planner.setScene(sceneText));
+  if (sceneText !== null) parseJsonResult(built.planner.setScene(sceneText), 'setScene');
   planner = built.planner;
   return planner;
 }
@@ -394,8 +400,8 @@ function buildPlanner(M, sources, graphFile = null, progress = () => {}) {
   try {
     sources.forEach((clip, i) => {
       progress(ProgressStage.PARSING, i, sources.length);
-      checkStatus(p.addClip(clip.name, clip.text, clip.label || clip.name,
-        clip.firstFrame ?? 1, clip.lastFrame ?? -1));
+      parseJsonResult(p.addClip(clip.name, clip.text, clip.label || clip.name,
+        clip.firstFrame ?? 1, clip.lastFrame ?? -1), 'addClip');
     });
     progress(ProgressStage.PARSING, sources.length, sources.length);
 
@@ -478,16 +484,10 @@ function databaseInfo({ planner: p, graph, graphSource, graphMs, graphFileError 
 }
 
 // ---------------------------------------------------------------------------------------
-// Module result conventions: "" or JSON without "error" = success, anything else = error.
-
-/** For methods returning "" on success. @param {unknown} text */
-function checkStatus(text) {
-  if (text === '' || text === undefined || text === null) return;
-  parseJsonResult(text, 'module');
-}
+// The module's one result convention: JSON text, an object with "error" when the call failed.
 
 /**
- * Parses a JSON result; throws the module's message for error strings and {"error": ...}.
+ * Parses a module result; throws the module's message for {"error": ...}.
  * @param {unknown} text
  * @param {string} what  name of the call, for messages that have nothing better
  * @returns {any}

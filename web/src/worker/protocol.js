@@ -105,11 +105,55 @@ export const ProgressStage = Object.freeze({
  */
 
 /**
- * Set the scene (obstacles, start, goal) used by subsequent plans.
+ * Set the scene (obstacles, start, goal) used by subsequent plans. Answered with a SceneInfo.
  * @typedef {object} SetSceneRequest
  * @property {number} id
  * @property {'setScene'} type
  * @property {object} scene Scene object in the assets/scenes/*.json format.
+ */
+
+/**
+ * Result of `setScene`: the scene as the planner tests it, for drawing, and the task's modes.
+ * @typedef {object} SceneInfo
+ * @property {SceneGeometry} geometry
+ * @property {string[]} modes
+ */
+
+/**
+ * The scene as the planner tests it (the core's scene_geometry_json): every box, walls
+ * included, as the oriented box it is, and every door's hinge and leaf. Metres and radians; a
+ * yaw is a three.js rotation.y of the box's own frame (its +X along half_size[0]).
+ * @typedef {object} SceneGeometry
+ * @property {string} name
+ * @property {{min: [number, number], max: [number, number]} | null} bounds
+ * @property {BoxGeometry[]} boxes   Named "boxes[i]" and "walls[i]" after their place in the scene file.
+ * @property {DoorGeometry[]} doors  In scene order.
+ */
+
+/**
+ * @typedef {object} BoxGeometry
+ * @property {string} name
+ * @property {[number, number]} center     x, z on the floor.
+ * @property {[number, number]} half_size  Along the box's own x and z.
+ * @property {number} height               From the floor up.
+ * @property {number} yaw
+ */
+
+/**
+ * A hinged door: its leaf turns about the hinge, standing at yaw closed_yaw + opening_turn *
+ * angle at an opening angle (0 closed); `poses` give the leaf's box, its footprint's corners
+ * and the handle's grip at a few angles (the first closed, the last the widest).
+ * @typedef {object} DoorGeometry
+ * @property {string} name
+ * @property {number} width
+ * @property {number} thickness
+ * @property {number} height
+ * @property {number} max_angle
+ * @property {number} handle_depth   How far the grip stands off the leaf's face.
+ * @property {[number, number, number]} hinge
+ * @property {number} closed_yaw
+ * @property {1 | -1} opening_turn
+ * @property {{angle: number, leaf: BoxGeometry, corners: [number, number][], handle: [number, number, number]}[]} poses
  */
 
 /**
@@ -208,14 +252,15 @@ export const ProgressStage = Object.freeze({
 /**
  * The search tree of a plan (planner.searchTree(), the paper's Figure 3), compact: every
  * node's partial motion as its ground projection, one straight segment start → end
- * (x0, z0, x1, z1 per node, metres), locomotion nodes and those of other skills
- * (manipulation: reach, open, release, …) in separate arrays. Copies, transferred.
+ * (x0, z0, x1, z1 per node, metres), in separate arrays the nodes whose partial motion only
+ * moves the character (locomotion) and those that lay a layer on it (manipulation: reach,
+ * open, release, …; the tree JSON's `layered`). Copies, transferred.
  * @typedef {object} SearchTree
  * @property {number} nodes              Number of tree nodes (without the start).
  * @property {number} solutions          Solutions the search found.
  * @property {Record<string, number>} skills  Nodes per skill name.
- * @property {Float32Array} locomotion   4 floats per locomotion node.
- * @property {Float32Array} manipulation 4 floats per node of any other skill.
+ * @property {Float32Array} locomotion   4 floats per node that only moves the character.
+ * @property {Float32Array} manipulation 4 floats per node that lays a layer.
  * @property {Float32Array} solution     The chosen branch: x, z per point, start first (empty without a solution).
  */
 

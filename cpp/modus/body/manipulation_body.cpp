@@ -1,9 +1,7 @@
-#include "modus/skills/manipulation_body.hpp"
+#include "modus/body/manipulation_body.hpp"
 
 #include <algorithm>
 #include <string>
-
-#include "modus/synthesis/motion_synthesis.hpp"
 
 namespace modus {
 namespace {
@@ -20,12 +18,9 @@ Quat from_rotation_vector(const Eigen::Vector3d& v) {
 
 }  // namespace
 
-ManipulationBody::ManipulationBody(const Database& db, const MotionGraph& graph, const JointMap& joints,
-                                   const BodyModel& body)
-    : db_(db), graph_(graph), body_(body), spine_(joints.spine()) {
-  const Skeleton& s = db.skeleton;
-  std::vector<const Motion*> clips;
-  for (const Clip& c : db.clips) clips.push_back(&c.motion);
+ManipulationBody::ManipulationBody(const Skeleton& s, const JointMap& joints, const BodyModel& body,
+                                   const std::vector<const Motion*>& clips)
+    : skeleton_(s), body_(body), spine_(joints.spine()) {
   const std::vector<CapsulePair> pairs = self_collision_pairs(s, joints, body);
   for (int side = 0; side < 2; ++side) {
     arms_[side] = arm_chain(s, joints, static_cast<Side>(side), clips);
@@ -46,25 +41,12 @@ ManipulationBody::ManipulationBody(const Database& db, const MotionGraph& graph,
   }
 }
 
-Motion ManipulationBody::step_base(const PlanStep& step, const GroundPose& step_start) const {
-  Motion m = node_frame(db_, graph_, graph_.edges[step.edge].from, step_start);
-  append_step_frames(db_, graph_, step, m);
-  return m;
-}
-
-Motion ManipulationBody::hold_base(int graph_node, const GroundPose& pose, int frames) const {
-  Motion m = node_frame(db_, graph_, graph_node, pose);
-  PlanStep hold;
-  hold.frames = frames;
-  append_step_frames(db_, graph_, hold, m);
-  return m;
-}
-
 bool ManipulationBody::collides(const Vec3& root, const Quat* pose, const std::vector<Box>& obstacles, double margin,
-                                Side side, Parts parts) const {
-  const Skeleton& s = db_.skeleton;
-  thread_local std::vector<Vec3> wp, points;
-  thread_local std::vector<Quat> wr;
+                                Side side, Scratch& scratch, Parts parts) const {
+  const Skeleton& s = skeleton_;
+  std::vector<Vec3>& wp = scratch.positions;
+  std::vector<Vec3>& points = scratch.points;
+  std::vector<Quat>& wr = scratch.rotations;
   wp.resize(s.size());
   wr.resize(s.size());
   forward_kinematics(s, root, pose, wp.data(), wr.data());
@@ -88,19 +70,19 @@ bool ManipulationBody::collides(const Vec3& root, const Quat* pose, const std::v
 Vec3 ManipulationBody::grip_point(const Vec3& root, const Quat* pose, Side side) const {
   Vec3 p;
   Quat w;
-  joint_world(db_.skeleton, root, pose, arm(side).wrist, p, w);
+  joint_world(skeleton_, root, pose, arm(side).wrist, p, w);
   return p + w * grip_in_hand(side);
 }
 
-RrtConfig ManipulationBody::arm_offsets(Side side, const Quat* base, const Quat* layered) const {
+ArmOffsets ManipulationBody::arm_offsets(Side side, const Quat* base, const Quat* layered) const {
   const ArmChain& a = arm(side);
-  RrtConfig c(9);
+  ArmOffsets c;
   const int joints[3] = {a.shoulder, a.elbow, a.wrist};
   for (int k = 0; k < 3; ++k) c.segment<3>(3 * k) = rotation_vector(base[joints[k]].inverse() * layered[joints[k]]);
   return c;
 }
 
-void ManipulationBody::apply_arm_offsets(Side side, const RrtConfig& c, const Quat* base, Quat* out) const {
+void ManipulationBody::apply_arm_offsets(Side side, const ArmOffsets& c, const Quat* base, Quat* out) const {
   const ArmChain& a = arm(side);
   const int joints[3] = {a.shoulder, a.elbow, a.wrist};
   for (int k = 0; k < 3; ++k)
@@ -109,7 +91,7 @@ void ManipulationBody::apply_arm_offsets(Side side, const RrtConfig& c, const Qu
 
 void ManipulationBody::turn_spine(const Vec3& root, Quat* pose, const Vec3& axis, double angle) const {
   if (spine_.empty() || std::abs(angle) < 1e-9) return;
-  const Skeleton& s = db_.skeleton;
+  const Skeleton& s = skeleton_;
   Vec3 p;
   Quat w;
   joint_world(s, root, pose, s.joints[spine_.front()].parent, p, w);

@@ -1,4 +1,4 @@
-#include "modus/session/report_json.hpp"
+#include "modus/io/report_json.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -27,9 +27,9 @@ nlohmann::json turning_range(const MotionGraph& g) {
 
 }  // namespace
 
-nlohmann::json graph_summary_json(const PlanningSession& session) {
-  const Database& db = session.database();
-  const MotionGraph& g = session.graph();
+nlohmann::json graph_summary_json(const CharacterLibrary& character) {
+  const Database& db = character.database();
+  const MotionGraph& g = character.graph();
   nlohmann::json clips = nlohmann::json::array();
   for (const Clip& c : db.clips) clips.push_back({{"name", c.name}, {"label", c.label}, {"frames", c.motion.frames()}});
   int transitions = 0, edges_deformed = 0, nodes_deformed = 0;
@@ -65,21 +65,22 @@ nlohmann::json graph_summary_json(const PlanningSession& session) {
       {"transition_threshold_m", g.params.transition_threshold_m},
       {"transition_error_mean_m", round_to(g.stats.transition_error_mean_m, 6)},
       {"transition_error_max_m", round_to(g.stats.transition_error_max_m, 6)},
-      {"build_ms", round_to(session.graph_build_ms(), 2)},
-      {"source_foot_slide_mps", round_to(session.source_foot_slide_mps(), 6)},
+      {"build_ms", round_to(character.build_ms(), 2)},
+      {"source_foot_slide_mps", round_to(character.source_foot_slide_mps(), 6)},
       {"warnings", db.warnings},
   };
 }
 
-nlohmann::json search_tree_json(const PlanningSession& session) {
-  const PlanResult& r = session.last_plan().result;
-  const Task& task = session.task();
+nlohmann::json search_tree_json(const PlanReport& report) {
+  const PlanResult& r = report.result;
+  const Task& task = report.task;
   nlohmann::json nodes = nlohmann::json::array();
   // Node k of the list is search-tree node k + 1; parent -1 is the start.
   for (const PlanTreeNode& n : r.tree)
     nodes.push_back({{"parent", n.parent - 1},
                      {"mode", task.modes[n.mode]},
                      {"skill", task.skills[n.skill].skill},
+                     {"layered", n.layered},
                      {"from", {round_to(n.x0, 4), round_to(n.z0, 4)}},
                      {"to", {round_to(n.x1, 4), round_to(n.z1, 4)}}});
   nlohmann::json solution = nlohmann::json::array();
@@ -87,15 +88,15 @@ nlohmann::json search_tree_json(const PlanningSession& session) {
   return {{"nodes", nodes}, {"solution_path", solution}, {"solutions", r.solutions.size()}};
 }
 
-nlohmann::json plan_summary_json(const PlanningSession& session) {
-  const PlanOutcome& o = session.last_plan();
+nlohmann::json plan_summary_json(const PlanReport& o) {
+  const Task& task = o.task;
   nlohmann::json j = {
       {"success", o.result.success},
       {"modes", o.modes},
       {"partial_motions", o.partial_motions},
       {"deformed_steps", static_cast<int>(std::count_if(o.result.steps.begin(), o.result.steps.end(),
                                                         [](const PlanStep& s) { return s.variant > 0; }))},
-      {"frames", o.synthesized.motion.frames()},
+      {"frames", o.motion.frames()},
       {"duration_s", round_to(o.duration_s, 6)},
       {"plan_ms", round_to(o.result.plan_ms, 2)},
       {"expansions", o.result.expansions},
@@ -113,7 +114,7 @@ nlohmann::json plan_summary_json(const PlanningSession& session) {
   for (size_t k = 0; k < o.result.skills.size(); ++k) {
     const SkillStats& st = o.result.skills[k];
     skills.push_back({{"skill", st.name},
-                      {"from", session.task().modes[session.task().skills[k].from_modes.front()]},
+                      {"from", task.modes[task.skills[k].from_modes.front()]},
                       {"calls", st.calls},
                       {"children", st.children},
                       {"ms", round_to(st.ms, 1)}});
@@ -135,13 +136,13 @@ nlohmann::json plan_summary_json(const PlanningSession& session) {
       j["first_self_collision_frame"] = o.collisions.first_self_frame;
       j["first_self_collision_pair"] = o.collisions.first_self_pair;
     }
-    if (!session.scene().doors.empty()) {
+    if (!o.doors.empty()) {
       // The first door's figures at the top level (the scenes have one); every door's in "doors".
       nlohmann::json doors = nlohmann::json::array();
-      for (size_t d = 0; d < session.scene().doors.size(); ++d) {
-        const double passage = o.door_angle_at_passage[d];
-        doors.push_back({{"name", session.scene().doors[d].name},
-                         {"max_angle_deg", round_to(rad_to_deg(o.door_max_angle[d]), 3)},
+      for (const DoorReport& d : o.doors) {
+        const double passage = d.angle_at_passage;
+        doors.push_back({{"name", d.name},
+                         {"max_angle_deg", round_to(rad_to_deg(d.max_angle), 3)},
                          {"angle_at_passage_deg",
                           std::isnan(passage) ? nlohmann::json() : nlohmann::json(round_to(rad_to_deg(passage), 3))},
                          {"passed", !std::isnan(passage)}});
@@ -157,15 +158,13 @@ nlohmann::json plan_summary_json(const PlanningSession& session) {
   return j;
 }
 
-nlohmann::json plan_json(const PlanningSession& session) {
-  const PlanOutcome& o = session.last_plan();
-  const Skeleton& s = session.database().skeleton;
-  const Motion& m = o.synthesized.motion;
-  nlohmann::json j = plan_summary_json(session);
+nlohmann::json plan_json(const PlanReport& o, const Skeleton& s) {
+  const Motion& m = o.motion;
+  nlohmann::json j = plan_summary_json(o);
   nlohmann::json joints = nlohmann::json::array();
   for (const Joint& joint : s.joints) joints.push_back({{"name", joint.name}, {"parent", joint.parent}});
   nlohmann::json frames = nlohmann::json::array();
-  const Task& task = session.task();
+  const Task& task = o.task;
   for (int f = 0; f < m.frames(); ++f) {
     nlohmann::json rotations = nlohmann::json::array();
     for (int k = 0; k < m.joint_count; ++k) {
@@ -180,10 +179,10 @@ nlohmann::json plan_json(const PlanningSession& session) {
     frames.push_back(frame);
   }
   nlohmann::json objects = nlohmann::json::array();
-  for (size_t d = 0; d < session.scene().doors.size(); ++d) {
+  for (size_t d = 0; d < o.doors.size(); ++d) {
     nlohmann::json angles = nlohmann::json::array();
     for (double a : o.door_angles[d]) angles.push_back(round_to(rad_to_deg(a), 4));
-    objects.push_back({{"name", session.scene().doors[d].name}, {"kind", "door"}, {"angle_deg", angles}});
+    objects.push_back({{"name", o.doors[d].name}, {"kind", "door"}, {"angle_deg", angles}});
   }
   j["fps"] = m.fps;
   j["units"] = {{"length", "m"}, {"angle", "deg"}, {"rotation", "quaternion xyzw, local to the parent joint"}};
