@@ -48,6 +48,13 @@ PlanQuery query_for(const SceneFile& f, uint64_t seed) {
   return q;
 }
 
+// A search of a scene file's query with the locomotion skill alone.
+PlanResult plan_walk(const SceneFile& f, PlanBudget budget = {}, SearchParams params = {}) {
+  test::SkillSetup setup(f.scene);
+  LocomotionSkill locomotion(setup.context());
+  return plan_multimodal({&locomotion}, locomotion_task(), f.scene, query_for(f, 1), std::move(budget), params);
+}
+
 std::vector<std::string> mode_sequence(const Task& task, const PlanResult& r) {
   std::vector<std::string> out;
   for (const PlanStep& s : r.steps)
@@ -149,13 +156,10 @@ TEST_CASE("the search takes one skill per skill of the task, and the start's gra
 }
 
 TEST_CASE("grid culling caps the nodes per floor cell, mode and heading quadrant") {
-  const SceneFile f = test::load_scene("corridor");
-  test::SkillSetup setup(f.scene);
-  LocomotionSkill locomotion(setup.context());
   SearchParams params;
   params.cull_max_nodes = 3;
   params.cull_cell_m = 0.5;
-  const PlanResult r = plan_multimodal({&locomotion}, locomotion_task(), f.scene, query_for(f, 1), {}, params);
+  const PlanResult r = plan_walk(test::load_scene("corridor"), {}, params);
   CHECK(r.culled_nodes > 0);
   std::map<std::tuple<long, long, int>, int> per_cell;
   for (const PlanTreeNode& n : r.tree)
@@ -166,14 +170,13 @@ TEST_CASE("grid culling caps the nodes per floor cell, mode and heading quadrant
 
 TEST_CASE("budgets and cancellation stop the search in time") {
   const SceneFile pen = hopeless_pen();
-  test::SkillSetup setup(pen.scene);
-  LocomotionSkill locomotion(setup.context());
+  test::character();  // the default character is built (once) before anything is timed
   using Clock = std::chrono::steady_clock;
   SECTION("time limit") {
     PlanBudget budget;
     budget.time_limit_s = 0.2;
     const auto t0 = Clock::now();
-    const PlanResult r = plan_multimodal({&locomotion}, locomotion_task(), pen.scene, query_for(pen, 1), budget);
+    const PlanResult r = plan_walk(pen, budget);
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     CHECK_FALSE(r.success);
     CHECK_THAT(r.reason, Catch::Contains("time limit"));
@@ -188,7 +191,7 @@ TEST_CASE("budgets and cancellation stop the search in time") {
       if (!flag && Clock::now() - t0 > std::chrono::milliseconds(100)) flag = true, cancelled_at = Clock::now();
       return flag;
     };
-    const PlanResult r = plan_multimodal({&locomotion}, locomotion_task(), pen.scene, query_for(pen, 1), budget);
+    const PlanResult r = plan_walk(pen, budget);
     const double after_ms = std::chrono::duration<double, std::milli>(Clock::now() - cancelled_at).count();
     CHECK_FALSE(r.success);
     CHECK(r.reason == "cancelled");
@@ -200,7 +203,7 @@ TEST_CASE("budgets and cancellation stop the search in time") {
     budget.progress_interval_ms = 50;
     std::vector<PlanProgress> seen;
     budget.progress = [&](const PlanProgress& p) { seen.push_back(p); };
-    plan_multimodal({&locomotion}, locomotion_task(), pen.scene, query_for(pen, 1), budget);
+    plan_walk(pen, budget);
     REQUIRE(seen.size() >= 3);
     for (size_t i = 1; i < seen.size(); ++i) CHECK(seen[i].expansions >= seen[i - 1].expansions);
     CHECK(seen.back().best_distance_m > 0.25);
@@ -208,12 +211,9 @@ TEST_CASE("budgets and cancellation stop the search in time") {
 }
 
 TEST_CASE("anytime: more solutions while budget remains, best first") {
-  const SceneFile f = test::load_scene("narrow");
-  test::SkillSetup setup(f.scene);
-  LocomotionSkill locomotion(setup.context());
   PlanBudget budget;
   budget.max_solutions = 5;
-  const PlanResult r = plan_multimodal({&locomotion}, locomotion_task(), f.scene, query_for(f, 1), budget);
+  const PlanResult r = plan_walk(test::load_scene("narrow"), budget);
   REQUIRE(r.success);
   CHECK(r.solutions.size() == 5);
   for (size_t i = 1; i < r.solutions.size(); ++i) CHECK(r.solutions[i].cost >= r.solutions[i - 1].cost);
