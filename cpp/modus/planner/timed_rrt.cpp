@@ -23,7 +23,13 @@ struct Tree {
   bool toward(int t, int ts) const { return forward ? ts > t : ts < t; }
 };
 
-double inf_norm(const RrtConfig& v) { return v.cwiseAbs().maxCoeff(); }
+// The largest coordinate's size. A loop rather than Eigen's cwiseAbs().maxCoeff(), which GCC
+// 12 warns may read uninitialised coordinates of the inline storage (it does not).
+double inf_norm(const RrtConfig& v) {
+  double m = 0.0;
+  for (Eigen::Index i = 0; i < v.size(); ++i) m = std::max(m, std::abs(v[i]));
+  return m;
+}
 
 class Search {
  public:
