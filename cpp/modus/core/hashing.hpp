@@ -1,5 +1,7 @@
 // FNV-1a, the core's one hash: over 64-bit words (keys of states and grids) or over bytes (a
-// fingerprint of data). Same value on every platform.
+// fingerprint of data). Same value on every platform. Its offset basis is one digit short of
+// the published 14695981039346656037 (a slip of the first version); it is kept, because graph
+// files carry fingerprints made with it, and any basis hashes as well.
 #pragma once
 
 #include <cstddef>

@@ -55,11 +55,14 @@ bool PlanRun::done() const { return search_->done(); }
 PlanProgress PlanRun::progress() const { return search_->progress(); }
 const PlanResult& PlanRun::result() const { return search_->result(); }
 
-PlanReport PlanRun::report() const {
+AssembledPlan PlanRun::assemble() const {
   if (!done()) throw std::logic_error("the plan is still searching");
   const std::vector<const Skill*> skills(sigma_.begin(), sigma_.end());
-  AssembledPlan assembled = assemble(*character_, result(), skills, task_, static_cast<int>(scene_.doors.size()));
-  return evaluate(*character_, scene_, request_.query, task_, result(), std::move(assembled));
+  return modus::assemble(*character_, result(), skills, task_, static_cast<int>(scene_.doors.size()));
+}
+
+PlanReport PlanRun::report() const {
+  return evaluate(*character_, scene_, request_.query, task_, result(), assemble());
 }
 
 }  // namespace modus

@@ -41,7 +41,8 @@ class PlanRun {
   bool done() const;
   PlanProgress progress() const;
   const PlanResult& result() const;
-  // Once done: the plan's motion with every layer on, and what it is, measured.
+  // Once done: the plan's motion with every layer on, and the report of it (assembled and measured).
+  AssembledPlan assemble() const;
   PlanReport report() const;
 
   const CharacterLibrary& character() const { return *character_; }

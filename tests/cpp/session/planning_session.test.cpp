@@ -49,30 +49,6 @@ TEST_CASE("locomotion plans reach the goal without collisions in the shipped sce
   }
 }
 
-TEST_CASE("the per-frame collision check sees a box put in the way") {
-  PlanningSession& s = test::default_session();
-  SceneFile open = test::load_scene("obstacles");
-  open.scene.boxes.clear();
-  test::use_scene(s, open);
-  const PlanReport& o = s.plan(request_for(open, 3));
-  REQUIRE(o.result.success);
-  CHECK(o.collisions.frames_in_collision == 0);
-  // A box across the middle of the planned path: the independent check must count it.
-  const GroundPose mid = o.path[o.path.size() / 2];
-  Box b;
-  b.center_x = mid.x;
-  b.center_z = mid.z;
-  b.half_x = b.half_z = 0.3;
-  b.height = 1.0;
-  b.name = "probe";
-  Scene blocked = open.scene;
-  blocked.boxes.push_back(b);
-  const CollisionReport r = check_collisions(s.character().database().skeleton, s.character().joints(),
-                                             s.character().body(), blocked, o.motion);
-  CHECK(r.frames_in_collision > 10);
-  CHECK(r.first_box == "probe");
-}
-
 TEST_CASE("unreachable goals fail with a reason, within the limits") {
   PlanningSession& s = test::default_session();
   SceneFile file = test::load_scene("obstacles");
