@@ -114,7 +114,7 @@ export class Panel {
 
   /**
    * The search tree's counts next to its toggle; null: no tree.
-   * @param {{nodes: number, solutions: number, skills?: Record<string, number>} | null} tree
+   * @param {{nodes: number, solutions: number, manipulation?: Float32Array} | null} tree
    * @param {{culled_nodes?: number} | null} [summary]  The plan's summary (for the culled count).
    */
   showTreeInfo(tree, summary = null) {
@@ -122,8 +122,7 @@ export class Panel {
       this.treeInfo.textContent = 'Drawn after a plan.';
       return;
     }
-    const other = Object.entries(tree.skills ?? {}).filter(([skill]) => skill !== 'locomotion')
-      .reduce((sum, [, count]) => sum + count, 0);
+    const other = (tree.manipulation?.length ?? 0) / 4; // nodes whose partial motion lays a layer
     const parts = [`${fmt(tree.nodes, 0)} nodes`];
     if (other > 0) parts.push(`${fmt(other, 0)} manipulation`);
     if (typeof summary?.culled_nodes === 'number' && summary.culled_nodes > 0) {
