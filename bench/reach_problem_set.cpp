@@ -60,7 +60,7 @@ enum class Verdict { Ok, IkFailed, TooFast, EndsInvalid };
 // make_reach_problem, then the conditions a planner needs to have any chance.
 Verdict make_problem(modus::ManipulationContext& ctx, const modus::Motion& base, const std::vector<modus::Box>& boxes,
                      modus::Side side, modus::ReachProblem& out) {
-  if (!modus::make_reach_problem(ctx, base, boxes, 0, 0.0, side, out)) return Verdict::IkFailed;
+  if (!modus::make_reach_problem(ctx, base, boxes, 0, modus::DoorFace::Front, 0.0, side, out)) return Verdict::IkFailed;
   const modus::TimedRrtProblem& p = out.rrt;
   if ((p.goal - p.start).cwiseAbs().maxCoeff() > p.max_step * (p.goal_frame - p.start_frame)) return Verdict::TooFast;
   if (!p.valid(p.start, p.start_frame) || !p.valid(p.goal, p.goal_frame)) return Verdict::EndsInvalid;

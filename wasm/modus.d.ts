@@ -31,7 +31,13 @@ export interface DoorGeometry {
   hinge: [number, number, number];
   closed_yaw: number;
   opening_turn: 1 | -1;
-  poses: { angle: number; leaf: BoxGeometry; corners: [number, number][]; handle: [number, number, number] }[];
+  poses: {
+    angle: number;
+    leaf: BoxGeometry;
+    corners: [number, number][];
+    handle: [number, number, number]; // the front face's grip
+    back_handle: [number, number, number]; // the back face's
+  }[];
 }
 
 export interface SceneGeometry {

@@ -41,7 +41,8 @@ nlohmann::json scene_geometry_json(const Scene& scene) {
       poses.push_back({{"angle", a},
                        {"leaf", box_json(leaf)},
                        {"corners", corners_json(leaf)},
-                       {"handle", point_json(d.handle_point(a))}});
+                       {"handle", point_json(d.handle_point(a, DoorFace::Front))},
+                       {"back_handle", point_json(d.handle_point(a, DoorFace::Back))}});
     }
     doors.push_back({{"name", d.name},
                      {"width", d.width},

@@ -8,6 +8,7 @@ namespace modus {
 struct DisplacementLayer : SkillLayer {
   Side side;
   int door;
+  DoorFace face;
   Quat hand_in_leaf;
   std::vector<double> angles, swivels, torso;  // per frame 1..n
   std::vector<Vec3> torso_axes;
@@ -59,7 +60,7 @@ int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool m
       const double widest = std::min(door.max_angle, angle + f * max_turn);
       bool any = false;
       for (int k = 0; k <= 8 && !any; ++k)
-        any = (door.handle_point(angle + (widest - angle) * k / 8.0) - shoulder).norm() < reach;
+        any = (door.handle_point(angle + (widest - angle) * k / 8.0, grasp.face) - shoulder).norm() < reach;
       if (!any) return 0;
     }
   }
@@ -86,7 +87,7 @@ int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool m
       if (body.collides(root, pose.data(), obstacles, c.params.arm.body_margin_m, grasp.side, c.body_scratch,
                         ManipulationBody::Parts::AllButArm))
         continue;
-      const GripTarget g = c.grip(grasp.door, a, rec.hand_in_leaf, grasp.side);
+      const GripTarget g = c.grip(grasp.door, grasp.face, a, rec.hand_in_leaf, grasp.side);
       const ArmIkResult ik = solve_arm_ik_search(
           s, arm, root, pose.data(), g.wrist, g.hand, c.ik_scratch,
           [&](const Quat* p) {
@@ -138,6 +139,7 @@ void DisplacementSkill::expand(const SearchNode& node, std::vector<Expansion>& o
     DisplacementLayer& r = *layer;
     r.side = world.grasp.side;
     r.door = door;
+    r.face = world.grasp.face;
     r.hand_in_leaf = world.grasp.hand_in_leaf;
     std::vector<Quat> last;
     const int frames = follow(node, bases[i], hold, r, last);
@@ -172,7 +174,7 @@ void DisplacementSkill::superimpose(const PlanStep& step, LayeredMotion& lm, int
     const size_t k = static_cast<size_t>(f - first);
     const Vec3& root = m.root_positions[f];
     body.turn_spine(root, m.pose(f), rec.torso_axes[k], rec.torso[k]);
-    const GripTarget g = c.grip(rec.door, rec.angles[k], rec.hand_in_leaf, rec.side);
+    const GripTarget g = c.grip(rec.door, rec.face, rec.angles[k], rec.hand_in_leaf, rec.side);
     const ArmIkResult ik = c.regrip(rec.side, root, m.pose(f), g, rec.swivels[k]);
     if (ik.status != IkStatus::Unreachable) set_arm_pose(arm, ik, m.pose(f));
     lm.contact[f] = {rec.door, arm.wrist, body.grip_in_hand(rec.side), g.handle};

@@ -65,11 +65,11 @@ Motion ManipulationContext::step_base(const PlanStep& step, const GroundPose& st
   return modus::step_base(character.database(), character.graph(), step, step_start);
 }
 
-GripTarget ManipulationContext::grip(int door, double angle, const Quat& hand_in_leaf, Side side) const {
+GripTarget ManipulationContext::grip(int door, DoorFace face, double angle, const Quat& hand_in_leaf, Side side) const {
   const Door& d = scene.doors[door];
   GripTarget g;
   g.hand = (d.leaf_turn(angle) * hand_in_leaf).normalized();
-  g.handle = d.handle_point(angle);
+  g.handle = d.handle_point(angle, face);
   g.wrist = g.handle - g.hand * body.grip_in_hand(side);
   return g;
 }

@@ -46,8 +46,9 @@ class ManipulationContext {
   Motion base_of(const Expansion& move, const SearchNode& node) const;
   // The walking segment that led to a node, frame 0 the one before it.
   Motion step_base(const PlanStep& step, const GroundPose& step_start) const;
-  // The grip on a door's handle at an angle, for a hand orientation given relative to the leaf.
-  GripTarget grip(int door, double angle, const Quat& hand_in_leaf, Side side) const;
+  // The grip on a door's handle (of one face) at an angle, for a hand orientation given
+  // relative to the leaf.
+  GripTarget grip(int door, DoorFace face, double angle, const Quat& hand_in_leaf, Side side) const;
   // The arm IK on the synthesised motion: the grip put exactly on its target, the swivel
   // searched finely near the one planned (the synthesised frame differs little from the plan's).
   ArmIkResult regrip(Side side, const Vec3& root, const Quat* pose, const GripTarget& target, double swivel);

@@ -13,6 +13,7 @@ constexpr char kName[] = "reach";
 struct ReachLayer : SkillLayer {
   Side side;
   int door;
+  DoorFace face;
   double angle;   // the door's angle
   double swivel;  // of the IK solution on the last frame
   Quat hand_in_leaf;
@@ -28,7 +29,7 @@ void register_reach_skill(SkillRegistry& registry) {
 }
 
 bool make_reach_problem(ManipulationContext& ctx, const Motion& base, const std::vector<Box>& obstacles, int door,
-                        double angle, Side side, ReachProblem& out) {
+                        DoorFace face, double angle, Side side, ReachProblem& out) {
   const ManipulationBody& body = ctx.body;
   const Skeleton& s = body.skeleton();
   const ArmChain& arm = body.arm(side);
@@ -40,7 +41,7 @@ bool make_reach_problem(ManipulationContext& ctx, const Motion& base, const std:
   std::vector<Quat> wr(s.size());
   const Vec3 root = base.root_positions[n];
   const double margin = ctx.params.arm.arm_margin_m;
-  const Vec3 handle = d.handle_point(angle);
+  const Vec3 handle = d.handle_point(angle, face);
   Quat hand = Quat::Identity();
   forward_kinematics(s, root, base.pose(n), wp.data(), wr.data());
   hand = wr[arm.wrist];
@@ -79,8 +80,8 @@ bool make_reach_problem(ManipulationContext& ctx, const Motion& base, const std:
   return true;
 }
 
-std::vector<int> ReachSkill::doors_in_reach(const SearchNode& node) const {
-  std::vector<int> doors;
+std::vector<std::pair<int, DoorFace>> ReachSkill::doors_in_reach(const SearchNode& node) const {
+  std::vector<std::pair<int, DoorFace>> doors;
   const ManipulationContext& c = ctx_;
   const ReachParams& p = c.params.reach;
   // On a walking segment long enough for the arm to get there.
@@ -89,13 +90,15 @@ std::vector<int> ReachSkill::doors_in_reach(const SearchNode& node) const {
   if (w.grasp.door >= 0) return doors;  // the hand is busy
   for (size_t d = 0; d < c.scene.doors.size(); ++d) {
     const Door& door = c.scene.doors[d];
-    const Vec3 h = door.handle_point(w.door_angles[d]);
+    // The handle of the face the character is on, off the leaf's plane, and ahead rather than behind.
+    double off = 0.0;
+    const DoorFace face = door.face_of(node.pose.x, node.pose.z, w.door_angles[d], &off);
+    if (off < p.front_min_m) continue;
+    const Vec3 h = door.handle_point(w.door_angles[d], face);
     const double dx = h.x() - node.pose.x, dz = h.z() - node.pose.z;
     if (planar_length(dx, dz) > p.reach_distance_m) continue;
-    // On the front side, the handle ahead rather than behind.
-    if (front_distance(door, node.pose.x, node.pose.z) < p.front_min_m) continue;
     if (dx * std::sin(node.pose.heading) + dz * std::cos(node.pose.heading) < 0.0) continue;
-    doors.push_back(static_cast<int>(d));
+    doors.push_back({static_cast<int>(d), face});
   }
   return doors;
 }
@@ -113,16 +116,16 @@ bool ReachSkill::can_activate(const SearchNode& node) const { return !doors_in_r
 
 void ReachSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
   ManipulationContext& c = ctx_;
-  const std::vector<int> doors = doors_in_reach(node);
+  const std::vector<std::pair<int, DoorFace>> doors = doors_in_reach(node);
   if (doors.empty()) return;
   const Motion base = c.step_base(node.step, node.step_start);
   const std::vector<Box>& obstacles = c.worlds.obstacles(node.world);
   const WorldState& world = c.worlds[node.world];
-  for (int d : doors) {
+  for (const auto& [d, face] : doors) {
     const double angle = world.door_angles[d];
     for (Side side : {Side::Left, Side::Right}) {
       ReachProblem problem;
-      if (!make_reach_problem(c, base, obstacles, d, angle, side, problem)) {
+      if (!make_reach_problem(c, base, obstacles, d, face, angle, side, problem)) {
         continue;
       }
       TimedRrtResult r = plan_timed_rrt(problem.rrt, c.rng, c.rrt_options());
@@ -130,12 +133,14 @@ void ReachSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
       auto layer = std::make_shared<ReachLayer>();
       layer->side = side;
       layer->door = d;
+      layer->face = face;
       layer->angle = angle;
       layer->swivel = problem.ik.swivel;
       layer->hand_in_leaf = problem.hand_in_leaf;
       layer->path = std::move(r.path);
       WorldState next = c.worlds[node.world];
       next.grasp.door = d;
+      next.grasp.face = face;
       next.grasp.side = side;
       next.grasp.swivel = problem.ik.swivel;
       next.grasp.hand_in_leaf = problem.hand_in_leaf;
@@ -165,7 +170,7 @@ void ReachSkill::superimpose(const PlanStep& step, LayeredMotion& lm, int first,
   const int n = last - first + 1;  // the base's frames 1..n
   // The hand goes exactly onto the handle on the frame as synthesised: IK there, and its
   // difference to the plan blended in over the last frames.
-  const GripTarget g = c.grip(rec.door, rec.angle, rec.hand_in_leaf, rec.side);
+  const GripTarget g = c.grip(rec.door, rec.face, rec.angle, rec.hand_in_leaf, rec.side);
   const ArmIkResult ik = c.regrip(rec.side, m.root_positions[last], m.pose(last), g, rec.swivel);
   RrtConfig fix = RrtConfig::Zero(9);
   if (ik.status == IkStatus::Ok || ik.status == IkStatus::JointLimit) {

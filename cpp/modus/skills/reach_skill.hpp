@@ -19,7 +19,7 @@ struct ReachProblem {
   Quat hand_in_leaf;
 };
 bool make_reach_problem(ManipulationContext& ctx, const Motion& base, const std::vector<Box>& obstacles, int door,
-                        double angle, Side side, ReachProblem& out);
+                        DoorFace face, double angle, Side side, ReachProblem& out);
 
 class ReachSkill : public Skill {
  public:
@@ -33,8 +33,8 @@ class ReachSkill : public Skill {
   void superimpose(const PlanStep& step, LayeredMotion& motion, int first, int last) const override;
 
  private:
-  // The doors whose handle the character at this node could reach.
-  std::vector<int> doors_in_reach(const SearchNode& node) const;
+  // The doors whose handle the character at this node could reach, with the face it is on.
+  std::vector<std::pair<int, DoorFace>> doors_in_reach(const SearchNode& node) const;
   mutable ManipulationContext ctx_;  // superimpose reuses its buffers
 };
 

@@ -46,11 +46,19 @@ Box Door::leaf_box(double angle) const {
   return b;
 }
 
-Vec3 Door::handle_point(double angle) const {
+Vec3 Door::handle_point(double angle, DoorFace face) const {
+  const double out = face == DoorFace::Front ? 1.0 : -1.0;
   Vec3 p = hinge_point() + (width - handle_offset) * leaf_direction(angle) +
-           (0.5 * thickness + handle_depth) * leaf_front(angle);
+           (out * (0.5 * thickness + handle_depth)) * leaf_front(angle);
   p.y() = handle_height;
   return p;
+}
+
+DoorFace Door::face_of(double x, double z, double angle, double* distance) const {
+  const Vec3 h = hinge_point();
+  const double along = (x - h.x()) * leaf_front(angle).x() + (z - h.z()) * leaf_front(angle).z();
+  if (distance) *distance = std::abs(along);
+  return along >= 0.0 ? DoorFace::Front : DoorFace::Back;
 }
 
 double Door::angle_toward(const Vec3& point) const {

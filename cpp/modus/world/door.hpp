@@ -11,6 +11,7 @@ namespace modus {
 
 enum class HingeSide { Left, Right };     // as seen from the door's front
 enum class OpenDirection { Push, Pull };  // as seen from the front: away from or toward the viewer
+enum class DoorFace { Front, Back };      // each face has its lever handle
 
 struct Door {
   std::string name;                   // "doors[0]"
@@ -37,8 +38,13 @@ struct Door {
   Vec3 leaf_front(double angle) const;
   // The leaf as a box at an angle.
   Box leaf_box(double angle) const;
-  // Where the front handle's grip is at an angle.
-  Vec3 handle_point(double angle) const;
+  // Where a handle's grip is at an angle: the front face's, or the back face's.
+  Vec3 handle_point(double angle, DoorFace face = DoorFace::Front) const;
+  // The face of the leaf, standing at an angle, on a floor point's side, and how far the point
+  // is from the leaf's mid-plane.
+  DoorFace face_of(double x, double z, double angle, double* distance = nullptr) const;
+  // True when the leaf swings toward that face's side (whoever stands there pulls it).
+  bool opens_toward(DoorFace face) const { return (opens == OpenDirection::Pull) == (face == DoorFace::Front); }
   // The opening angle at which the handle would be nearest a point (clamped to [0, max]).
   double angle_toward(const Vec3& point) const;
 };

@@ -19,7 +19,8 @@ namespace modus {
 // A hand holding a door's handle, and the layer's posture at the last frame so that the next
 // partial motion can continue from it.
 struct Grasp {
-  int door = -1;  // -1: the hands are free
+  int door = -1;                    // -1: the hands are free
+  DoorFace face = DoorFace::Front;  // whose handle
   Side side = Side::Right;
   double swivel = 0.0;
   Quat hand_in_leaf = Quat::Identity();  // the hand's world orientation relative to the leaf's turn
@@ -54,6 +55,7 @@ class WorldStates {
       hash.word(static_cast<uint64_t>(static_cast<int64_t>(std::floor(rad_to_deg(a) / 2.0))));
     hash.word(static_cast<uint64_t>(static_cast<int64_t>(states_[i].grasp.door)));
     hash.word(static_cast<uint64_t>(static_cast<int64_t>(states_[i].grasp.side)));
+    hash.word(static_cast<uint64_t>(states_[i].grasp.face));
     return hash.value();
   }
   // Doors moved and let go in state i: their leaves stay where they are, so the search's

@@ -45,7 +45,7 @@ void reach_from_nodes(const Scene& scene, const std::vector<Box>& extra, Outcome
     bool ok = false;
     for (Side side : {Side::Left, Side::Right}) {
       ReachProblem problem;
-      if (!make_reach_problem(ctx, base, obstacles, 0, 0.0, side, problem)) continue;
+      if (!make_reach_problem(ctx, base, obstacles, 0, DoorFace::Front, 0.0, side, problem)) continue;
       const TimedRrtResult r = plan_timed_rrt(problem.rrt, ctx.rng);
       if (!r.success) continue;
       // The last frame's arm as planned puts the grip on the handle; every frame is clear.

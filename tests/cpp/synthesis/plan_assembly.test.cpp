@@ -37,7 +37,7 @@ TEST_CASE("assembly: frames from the appended steps, layers on the step they wer
   }
   // The door's track and the hand's contact, one value per frame.
   REQUIRE(a.layered.door_angles.size() == 1);
-  CHECK(a.layered.door_angles[0].size() == a.layered.motion.frames());
-  CHECK(a.layered.contact.size() == a.layered.motion.frames());
+  CHECK(static_cast<int>(a.layered.door_angles[0].size()) == a.layered.motion.frames());
+  CHECK(static_cast<int>(a.layered.contact.size()) == a.layered.motion.frames());
   CHECK(*std::max_element(a.layered.door_angles[0].begin(), a.layered.door_angles[0].end()) > 0.1);
 }

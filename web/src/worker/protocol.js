@@ -153,7 +153,8 @@ export const ProgressStage = Object.freeze({
  * @property {[number, number, number]} hinge
  * @property {number} closed_yaw
  * @property {1 | -1} opening_turn
- * @property {{angle: number, leaf: BoxGeometry, corners: [number, number][], handle: [number, number, number]}[]} poses
+ * @property {{angle: number, leaf: BoxGeometry, corners: [number, number][], handle: [number, number, number],
+ *   back_handle: [number, number, number]}[]} poses  handle: the front face's grip; back_handle: the back face's
  */
 
 /**

@@ -1,0 +1,24 @@
+// Plans a family of door problems on one shared character library, several at a time (one
+// plan run per thread), and gathers what each gave.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "door_family.hpp"
+#include "modus/character/character_library.hpp"
+
+namespace modus_bench {
+
+struct DoorOutcome {
+  const modus::problems::DoorProblem* problem;
+  nlohmann::json summary;  // plan_summary_json of the report
+  double wall_ms = 0.0;    // the plan run, set-up to report
+};
+
+std::vector<DoorOutcome> plan_door_family(const std::shared_ptr<const modus::CharacterLibrary>& character,
+                                          const std::vector<modus::problems::DoorProblem>& problems,
+                                          double time_limit_s, int threads, uint64_t seed = 1);
+
+}  // namespace modus_bench
