@@ -1,7 +1,9 @@
 // The door family (tests/problems/door_family): every problem planned once, natively, on
 // several threads; per problem what it gave, and the solve rate by kind, as JSON on stdout.
-// Arguments: repository root, problem count (60), time limit in seconds (10), threads (2), seed.
+// Arguments: repository root, problem count (60), time limit in seconds (10), threads (2), seed,
+// and optionally a folder to write every problem's scene file to (to plan one with the CLI).
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <map>
 
@@ -18,6 +20,8 @@ int main(int argc, char** argv) {
   modus_bench::add_default_clips(session, root);
   session.build_graph();
   const auto problems = modus::problems::door_family(count, seed);
+  if (argc > 6)
+    for (const auto& p : problems) std::ofstream(std::string(argv[6]) + "/" + p.name + ".json") << p.scene;
   const auto outcomes = modus_bench::plan_door_family(session.character_library(), problems, limit, threads);
   nlohmann::json rows = nlohmann::json::array();
   std::map<std::string, std::pair<int, int>> by_kind;
@@ -44,6 +48,8 @@ int main(int argc, char** argv) {
                     {"expansions", s["expansions"]},
                     {"modes", s["modes"]},
                     {"reason", s.value("reason", "")},
+                    {"skill_stats", s["skill_stats"]},
+                    {"widest_deg", o.widest_deg},
                     {"collisions", s["collisions"]},
                     {"doors", s.value("doors", nlohmann::json())}});
   }

@@ -31,6 +31,10 @@ std::vector<DoorOutcome> plan_door_family(const std::shared_ptr<const modus::Cha
       run.run(std::numeric_limits<double>::infinity());
       out[i].problem = &p;
       out[i].summary = modus::plan_summary_json(run.report());
+      out[i].widest_deg.assign(file.scene.doors.size(), 0.0);
+      for (int w = 0; w < run.worlds().size(); ++w)
+        for (size_t d = 0; d < file.scene.doors.size(); ++d)
+          out[i].widest_deg[d] = std::max(out[i].widest_deg[d], modus::rad_to_deg(run.worlds()[w].door_angles[d]));
       out[i].wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     }
   };

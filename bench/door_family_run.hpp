@@ -13,8 +13,9 @@ namespace modus_bench {
 
 struct DoorOutcome {
   const modus::problems::DoorProblem* problem;
-  nlohmann::json summary;  // plan_summary_json of the report
-  double wall_ms = 0.0;    // the plan run, set-up to report
+  nlohmann::json summary;          // plan_summary_json of the report
+  double wall_ms = 0.0;            // the plan run, set-up to report
+  std::vector<double> widest_deg;  // per door: the widest any world state of the search opened it
 };
 
 std::vector<DoorOutcome> plan_door_family(const std::shared_ptr<const modus::CharacterLibrary>& character,

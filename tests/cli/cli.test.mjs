@@ -46,14 +46,18 @@ test('plan opens the door: modes in order, the door figures, and --out writes th
   const r = run('plan', scene('door'), '--json', '--seed', '1', '--out', out);
   assert.equal(r.code, 0, r.err);
   const p = r.json();
-  assert.deepEqual(p.modes, ['locomotion', 'reach', 'open', 'release', 'through']);
+  // Walking, then rounds of reach, open and let go, each walked on from.
+  assert.equal(p.modes[0], 'locomotion');
+  assert.equal(p.modes.at(-1), 'locomotion');
+  assert.ok(p.modes.length >= 5 && p.modes.length % 4 === 1, p.modes.join(' '));
+  for (let i = 1; i < p.modes.length; i += 4) assert.deepEqual(p.modes.slice(i, i + 4), ['reach', 'open', 'release', 'locomotion']);
   assert.equal(p.collisions, 0);
   assert.equal(p.self_collisions, 0);
   assert.equal(p.passed_doorway, true);
   assert.ok(p.door_max_angle_deg >= p.door_angle_at_passage_deg && p.door_angle_at_passage_deg > 10, JSON.stringify(p));
   assert.ok(p.hand_target_error_m <= 0.01);
   assert.ok(p.contact_frames > 10);
-  assert.deepEqual(p.skill_stats.map((s) => s.skill), ['locomotion', 'reach', 'displace', 'release', 'locomotion']);
+  assert.deepEqual(p.skill_stats.map((s) => s.skill), ['locomotion', 'reach', 'displace', 'release']);
   const plan = JSON.parse(readFileSync(out, 'utf8'));
   assert.equal(plan.frames.length, p.frames);
   assert.equal(plan.fps, 60);
@@ -61,7 +65,9 @@ test('plan opens the door: modes in order, the door figures, and --out writes th
   assert.equal(plan.objects[0].kind, 'door');
   assert.equal(plan.objects[0].angle_deg.length, p.frames);
   assert.ok(Math.abs(Math.max(...plan.objects[0].angle_deg) - p.door_max_angle_deg) < 1e-3);
-  assert.deepEqual([...new Set(plan.frames.map((f) => f.mode))], p.modes);
+  // The frames' modes, one entry per run of frames: the summary's modes. (Frame 0 is the start.)
+  const runs = plan.frames.slice(1).map((f) => f.mode).filter((m, i, all) => i === 0 || all[i - 1] !== m);
+  assert.deepEqual(runs, p.modes);
   assert.equal(plan.frames.filter((f) => f.contact).length, p.contact_frames);
 });
 

@@ -71,7 +71,8 @@ test('door plans match native: the same plan, the same door figures', async () =
   const { planner } = await loadPlanner();
   for (const scene of ['door', 'door_obstacles'])
     matchNative(planner, scene, [1, 6, 7], 60, (wasm) => {
-      assert.deepEqual(wasm.modes, ['locomotion', 'reach', 'open', 'release', 'through']);
+      assert.deepEqual(wasm.modes.slice(0, 4), ['locomotion', 'reach', 'open', 'release']);
+      assert.equal(wasm.modes.at(-1), 'locomotion');
     });
 });
 

@@ -37,11 +37,13 @@ uint64_t cell_key(double x, double z, double cell) {
   return (static_cast<uint64_t>(ix) << 28) ^ static_cast<uint64_t>(iz);
 }
 
-// Grid culling counts nodes per floor cell, mode and heading quadrant: a crowd walking one way
-// past a cell does not crowd out the few that face another way (toward a door, say).
-uint64_t cull_key(int mode, const GroundPose& p, double cell) {
+// Grid culling counts nodes per floor cell, mode, heading quadrant and world state: a crowd
+// walking one way past a cell does not crowd out the few that face another way (toward a door,
+// say), nor do the walks before a door is opened crowd out those after.
+uint64_t cull_key(int mode, uint64_t world, const GroundPose& p, double cell) {
   const auto quadrant = static_cast<uint64_t>(std::floor((p.heading + kPi) / (kPi / 2.0))) & 3;
-  return cell_key(p.x, p.z, cell) ^ (static_cast<uint64_t>(mode) << 58) ^ (quadrant << 56);
+  return cell_key(p.x, p.z, cell) ^ (static_cast<uint64_t>(mode) << 58) ^ (quadrant << 56) ^
+         (world * 0xc2b2ae3d27d4eb4fULL);
 }
 
 uint64_t state_key(int mode, int node, uint64_t world, const GroundPose& p, double cell, double heading_bin) {
@@ -129,7 +131,7 @@ struct MultimodalSearch::State {
         budget(std::move(b)),
         params(p),
         scene(with_search_bounds(given_scene, q, p.unbounded_room_m)),
-        floor(scene, q.goal.x, q.goal.z, p.floor_cell_m, p.floor_clearance_m),
+        floor(floor_plan(0, true), q.goal.x, q.goal.z),
         t0(Clock::now()),
         skills(std::move(skill_set)) {
     if (skills.size() != task.skills.size())
@@ -152,56 +154,81 @@ struct MultimodalSearch::State {
             grew = true;
           }
     }
+    // The modes from which tau leads back to the start mode, where the task's manipulations
+    // begin: in them a door still to be opened may yet be; elsewhere (a task that ends once
+    // through a door) a closed door is a wall.
+    reopens.assign(task.modes.size(), 0);
+    reopens[task.start_mode] = 1;
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (size_t m = 0; m < task.modes.size(); ++m)
+        for (int n : task.next[m])
+          if (reopens[n] && !reopens[m]) reopens[m] = 1, grew = true;
+    }
     heading_bin = deg_to_rad(params.closed_heading_deg);
-    // Modes whose way on goes through a skill acting at one place: h goes there, then on.
-    subgoal.resize(task.modes.size());
-    for (size_t m = 0; m < task.modes.size(); ++m)
-      for (int k : lambda[m]) {
-        double x, z;
-        if (task.skills[k].to_mode == static_cast<int>(m) || !skills[k]->floor_target(x, z)) continue;
-        auto to_target = std::make_shared<FloorDistance>(scene, x, z, params.floor_cell_m, params.floor_clearance_m);
-        const double on = floor.at(x, z);
-        if (std::isfinite(on)) subgoal[m] = {to_target, on};
-        break;
-      }
   }
   double elapsed_ms() const { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
   double heuristic(const GroundPose& p, int world = 0, int mode = -1) const {
     const int left = mode < 0 ? 0 : modes_left[mode];
     if (left < 0) return std::numeric_limits<double>::infinity();
     const double changes = left * params.mode_change_cost_m;
-    if (mode >= 0 && subgoal[mode].first)
-      return std::max(0.0, subgoal[mode].first->at(p.x, p.z) - params.subgoal_radius_m) + subgoal[mode].second +
-             changes;
-    return std::max(0.0, floor_of(world).at(p.x, p.z) - query.goal.radius) + changes;
+    const bool portals = mode < 0 || reopens[mode];
+    return std::max(0.0, floor_of(world, portals).at(p.x, p.z) - query.goal.radius) + changes;
   }
-  // The walking distance with the leaves a world state leaves settled, shared by the states
-  // whose leaves stand alike (to a tenth of a degree).
-  // Looked up once per world state: h is asked for every child.
-  const FloorDistance& floor_of(int world) const {
-    if (world == 0 || !worlds) return floor;
-    if (static_cast<int>(floor_by_world.size()) <= world) floor_by_world.resize(world + 1, nullptr);
-    if (!floor_by_world[world]) floor_by_world[world] = &make_floor_of(world);
-    return *floor_by_world[world];
-  }
-  const FloorDistance& make_floor_of(int world) const {
-    const std::vector<Box> leaves = worlds->settled_leaves(world);
-    if (leaves.empty()) return floor;
-    Fnv1a hash;
-    for (const Box& b : leaves)
-      for (double v : {b.center_x, b.center_z, b.yaw})
-        hash.word(static_cast<uint64_t>(std::llround(v * 1e3) + (1LL << 40)));
-    const uint64_t key = hash.value();
-    auto it = floors.find(key);
-    if (it == floors.end()) {
-      Scene with = scene;
-      with.boxes.insert(with.boxes.end(), leaves.begin(), leaves.end());
-      it = floors
-               .emplace(key, std::make_unique<FloorDistance>(with, query.goal.x, query.goal.z, params.floor_cell_m,
-                                                             params.settled_clearance_m))
-               .first;
+  // The walking distance for a world state, with the doors still to be opened passable at their
+  // cost or not at all; shared by the states whose doors stand alike, and looked up once per
+  // world state (h is asked for every child).
+  const FloorDistance& floor_of(int world, bool portals) const {
+    if ((world == 0 || !worlds) && portals) return floor;
+    std::vector<const FloorDistance*>& cache = floor_by_world[portals ? 1 : 0];
+    if (static_cast<int>(cache.size()) <= world) cache.resize(world + 1, nullptr);
+    if (!cache[world]) {
+      Fnv1a key;
+      key.word(portals);
+      const FloorPlan plan = floor_plan(world, portals, &key);
+      auto it = floors.find(key.value());
+      if (it == floors.end())
+        it = floors.emplace(key.value(), std::make_unique<FloorDistance>(plan, query.goal.x, query.goal.z)).first;
+      cache[world] = it->second.get();
     }
-    return *it->second;
+    return *cache[world];
+  }
+  // 0 closed or too little open, 1 held, 2 open to pass.
+  int door_class(int world, size_t d) const {
+    const double angle = worlds ? (*worlds)[world].door_angles[d] : 0.0;
+    if (worlds && (*worlds)[world].grasp.door == static_cast<int>(d)) return 1;
+    return scene.doors[d].width * (1.0 - std::cos(angle)) >= params.door_passage_m ? 2 : 0;
+  }
+  // The floor as a world state leaves it: the scene's boxes, and each door as it stands. A
+  // door a hand holds is on its way open (the modes still ahead count that work): passable. A
+  // door open wide enough and let go is a wall where it stands. A door closed, or open too
+  // little to pass, is a portal: passable at the price of opening it on the way (with
+  // `portals`), or a wall. `key`, when given, gets what tells plans apart (the doors' states,
+  // leaves to a tenth of a degree).
+  FloorPlan floor_plan(int world, bool portals, Fnv1a* key = nullptr) const {
+    FloorPlan plan;
+    plan.min_x = scene.min_x, plan.min_z = scene.min_z, plan.max_x = scene.max_x, plan.max_z = scene.max_z;
+    plan.cell = params.floor_cell_m;
+    for (const Box& b : scene.boxes) plan.blocks.push_back({b, params.floor_clearance_m});
+    for (size_t d = 0; d < scene.doors.size(); ++d) {
+      const Door& door = scene.doors[d];
+      const double angle = worlds ? (*worlds)[world].door_angles[d] : 0.0;
+      const int cls = door_class(world, d);
+      int state = cls;
+      if (cls == 2) {
+        state = 2 + static_cast<int>(std::lround(rad_to_deg(angle) * 10.0));
+        plan.blocks.push_back({door.leaf_box(angle), params.floor_clearance_m});
+      } else if (cls == 0 && portals) {
+        // The doorway: the closed leaf's footprint, made deep enough to hold a row of cells.
+        Box region = door.leaf_box(0.0);
+        region.half_z = std::max(region.half_z, 1.5 * params.floor_cell_m);
+        plan.portals.push_back({region, params.door_crossing_cost_m});
+      } else if (cls == 0) {
+        plan.blocks.push_back({door.leaf_box(angle), params.floor_clearance_m});
+      }
+      if (key) key->word(static_cast<uint64_t>(state));
+    }
+    return plan;
   }
 
   const WorldStates* worlds;
@@ -216,9 +243,6 @@ struct MultimodalSearch::State {
   const std::vector<Skill*> skills;
   std::vector<std::vector<int>> lambda;
   std::vector<int> modes_left;  // -1: the goal mode cannot follow
-  // Per mode, when set: the walking distance to where the mode's way on begins, and from there
-  // to the goal.
-  std::vector<std::pair<std::shared_ptr<FloorDistance>, double>> subgoal;
   double heading_bin = 0;
 
   PlanResult result;
@@ -227,7 +251,8 @@ struct MultimodalSearch::State {
   std::unordered_set<uint64_t> closed;
   std::unordered_map<uint64_t, int> per_cell;
   mutable std::unordered_map<uint64_t, std::unique_ptr<FloorDistance>> floors;
-  mutable std::vector<const FloorDistance*> floor_by_world;  // into floors, or &floor
+  mutable std::vector<const FloorDistance*> floor_by_world[2];  // per world, without and with portals
+  std::vector<char> reopens;                                    // per mode: tau leads back to the start mode
   std::vector<Expansion> children;
   bool any_child = false, done = false, cancel_requested = false;
   double last_progress = 0.0;
@@ -341,7 +366,7 @@ bool MultimodalSearch::run(double slice_ms) {
         const double h = s.heuristic(x.pose, world, x.step.mode);
         if (!std::isfinite(h)) continue;
         if (params.cull_max_nodes > 0 &&
-            ++s.per_cell[cull_key(x.step.mode, x.pose, params.cull_cell_m)] > params.cull_max_nodes) {
+            ++s.per_cell[cull_key(x.step.mode, world_key, x.pose, params.cull_cell_m)] > params.cull_max_nodes) {
           result.culled_nodes++;
           continue;
         }
@@ -349,7 +374,7 @@ bool MultimodalSearch::run(double slice_ms) {
         s.tree.push_back({{x.step.mode, x.graph_node, x.pose, g, node.depth + 1, node.time_s + x.duration_s, world,
                            x.step, node.pose},
                           id});
-        result.tree.push_back({id, x.step.mode, x.step.skill, x.step.layer != nullptr, node.pose.x, node.pose.z,
+        result.tree.push_back({id, x.step.mode, x.step.skill, x.step.layer != nullptr, world, node.pose.x, node.pose.z,
                                x.pose.x, x.pose.z, x.pose.heading});
         s.open.push({g + params.heuristic_weight * h, static_cast<int>(s.tree.size()) - 1});
       }

@@ -36,6 +36,7 @@ struct PlanTreeNode {
   int mode;
   int skill;
   bool layered;  // the partial motion lays a layer (an arm's motion) on the character
+  int world;     // the state of the movable objects it leaves (see WorldStates)
   double x0, z0, x1, z1;
   double heading1;  // at the end
 };

@@ -16,15 +16,17 @@ struct SearchParams {
   double closed_heading_deg = 10.0;
   // The walking-distance heuristic's floor grid.
   double floor_cell_m = 0.1;
-  // The heuristic's floor keeps this far from every box: no root comes nearer (the torso and
-  // the swinging arms stand out further), so gaps the body cannot use read as closed.
+  // The heuristic's floor keeps this far from every box and every door leaf left open: no root
+  // comes nearer (the torso and the swinging arms stand out further), so gaps the body cannot
+  // use read as closed.
   double floor_clearance_m = 0.15;
-  // Behind doors left open it keeps half a body's width, so that a gap the body cannot pass
-  // reads as closed (and the search does not flood the room in front of a door opened too little).
-  double settled_clearance_m = 0.25;
-  // A mode whose way on goes through a skill acting at one place heads there first; h counts
-  // the walk to within this of that place (where the skill can take over) plus the rest.
-  double subgoal_radius_m = 0.5;
+  // A door still to be opened on the way (closed, or open too little to pass) adds this to h
+  // for each crossing: the three mode changes of reaching, opening and letting go. A task
+  // whose door modes are optional then walks round a door it does not need.
+  double door_crossing_cost_m = 1.5;
+  // A door let go lets the body through once its leaf leaves this much of the doorway free
+  // (the body with its swinging arms is about this wide); less, and it is still to be opened.
+  double door_passage_m = 0.6;
   // Without floor bounds the search keeps within this of the start, the goal and every box,
   // so that an unreachable goal exhausts the search instead of running into the time limit.
   double unbounded_room_m = 2.0;

@@ -53,9 +53,6 @@ class Skill {
   virtual void superimpose(const PlanStep&, LayeredMotion&, int /*first*/, int /*last*/) const {}
   // Lambda's fast test, before any expensive work: could the skill act here at all?
   virtual bool can_activate(const SearchNode&) const { return true; }
-  // Where on the floor the skill acts in the scene as given (a door's handle, say), if it acts
-  // at one place: modes it is activated from then head there first in the planner's heuristic.
-  virtual bool floor_target(double& /*x*/, double& /*z*/) const { return false; }
   // The partial motions from this node; none means null (collisions, unreachable, ...).
   virtual void expand(const SearchNode& node, std::vector<Expansion>& out) = 0;
 };

@@ -58,7 +58,7 @@ const PlanResult& PlanRun::result() const { return search_->result(); }
 AssembledPlan PlanRun::assemble() const {
   if (!done()) throw std::logic_error("the plan is still searching");
   const std::vector<const Skill*> skills(sigma_.begin(), sigma_.end());
-  return modus::assemble(*character_, result(), skills, task_, static_cast<int>(scene_.doors.size()));
+  return modus::assemble(*character_, result(), skills, task_, scene_);
 }
 
 PlanReport PlanRun::report() const {

@@ -49,6 +49,8 @@ class PlanRun {
   const Scene& scene() const { return scene_; }
   const Task& task() const { return task_; }
   const PlanRequest& request() const { return request_; }
+  // The states of the movable objects the skills made so far (for pictures and figures).
+  const WorldStates& worlds() const { return worlds_; }
 
  private:
   std::shared_ptr<const CharacterLibrary> character_;

@@ -84,8 +84,8 @@ int DisplacementSkill::follow(const SearchNode& node, const Motion& base, bool m
       const double next_torso = c.torso_turn(root, pose.data(), leaf, torso, next_axis);
       body.turn_spine(root, pose.data(), next_axis, next_torso);
       // The body under the arm first (no IK needed to rule the frame out), then the arm.
-      if (body.collides(root, pose.data(), obstacles, c.params.arm.body_margin_m, grasp.side, c.body_scratch,
-                        ManipulationBody::Parts::AllButArm))
+      if (body.collides(root, pose.data(), obstacles, c.params.locomotion.collision_margin_m, grasp.side,
+                        c.body_scratch, ManipulationBody::Parts::AllButArm))
         continue;
       const GripTarget g = c.grip(grasp.door, grasp.face, a, rec.hand_in_leaf, grasp.side);
       const ArmIkResult ik = solve_arm_ik_search(
@@ -129,7 +129,8 @@ void DisplacementSkill::expand(const SearchNode& node, std::vector<Expansion>& o
   // the world without the held door's leaf (which moves) rules an edge out before any IK.
   std::vector<Box> fixed = c.worlds.obstacles(node.world);
   fixed.erase(fixed.begin() + static_cast<std::ptrdiff_t>(c.scene.boxes.size() + door));
-  const std::vector<Expansion> options = c.moves_from(node, params.hold_frames, fixed, c.params.arm.body_margin_m);
+  const std::vector<Expansion> options =
+      c.moves_from(node, params.hold_frames, fixed, c.params.locomotion.collision_margin_m);
   std::vector<Motion> bases;
   for (const Expansion& x : options) bases.push_back(c.base_of(x, node));
   for (size_t i = 0; i < options.size(); ++i) {

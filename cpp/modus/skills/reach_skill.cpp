@@ -103,15 +103,6 @@ std::vector<std::pair<int, DoorFace>> ReachSkill::doors_in_reach(const SearchNod
   return doors;
 }
 
-bool ReachSkill::floor_target(double& x, double& z) const {
-  if (ctx_.scene.doors.empty()) return false;
-  const Door& d = ctx_.scene.doors[0];
-  const Vec3 p = d.handle_point(0.0) + ctx_.params.reach.standoff_m * d.front();
-  x = p.x();
-  z = p.z();
-  return true;
-}
-
 bool ReachSkill::can_activate(const SearchNode& node) const { return !doors_in_reach(node).empty(); }
 
 void ReachSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {

@@ -27,8 +27,6 @@ class ReachSkill : public Skill {
   std::string name() const override;
   Composition composition() const override { return Composition::Superimpose; }
   bool can_activate(const SearchNode& node) const override;
-  // In front of the first door's handle.
-  bool floor_target(double& x, double& z) const override;
   void expand(const SearchNode& node, std::vector<Expansion>& out) override;
   void superimpose(const PlanStep& step, LayeredMotion& motion, int first, int last) const override;
 

@@ -28,7 +28,7 @@ void ReleaseSkill::expand(const SearchNode& node, std::vector<Expansion>& out) {
   const Grasp& grasp = world.grasp;
   const ManipulationBody& body = c.body;
   const std::vector<Box>& obstacles = c.worlds.obstacles(node.world);
-  const double margin = c.params.arm.body_margin_m;
+  const double margin = c.params.arm.arm_margin_m;
   // The body under the arm must be clear of the world (the door where it was left), as walking is.
   std::vector<Expansion> options =
       c.moves_from(node, c.params.release.hold_frames, obstacles, c.params.locomotion.collision_margin_m);

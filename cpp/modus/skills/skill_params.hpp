@@ -20,9 +20,10 @@ struct LocomotionParams {
 // What reach, displacement and release share: the arm's speed and clearances, its RRT.
 struct ArmParams {
   double speed_rad_s = 5.0;       // no arm joint turns faster (the RRT's speed limit): a brisk human reach
-  double arm_margin_m = 0.015;    // clearance of the arm from obstacles
-  double body_margin_m = 0.01;    // of the whole body under a layer, tested at every frame
+  double arm_margin_m = 0.015;    // clearance of the arm from obstacles, tested at every frame
   double swivel_step_deg = 10.0;  // the IK's elbow-swivel search step when planning a grip
+  // (The body under an arm layer keeps the walking's clearance, LocomotionParams'
+  // collision_margin_m.)
   // The arm RRT's effort per partial motion: a skill that cannot move the arm soon gives the
   // search back to other branches (which are many) rather than insisting on this one.
   int rrt_iterations = 300;
@@ -42,8 +43,6 @@ struct ReachParams {
   double front_min_m = 0.1;
   // A reach lies on a walking segment of at least this many frames (time for the arm to get there).
   int min_base_frames = 10;
-  // Where the heuristic heads first: this far in front of the handle, where a reach can start.
-  double standoff_m = 0.35;
   // The cost of a reach in the search (a small one: it is what the task asks for).
   double cost_m = 0.1;
   // On the final motion the grip is put exactly on the handle by IK; the difference to the

@@ -47,14 +47,17 @@ std::vector<Vec3> pin_corrections(const std::vector<Vec3>& positions, double con
 
 }  // namespace
 
-void lock_feet(const Skeleton& s, const FootSlideMeter& meter, Motion& motion, const FootLockParams& params) {
+void lock_feet(const Skeleton& s, const FootSlideMeter& meter, Motion& motion, const FootLockParams& params,
+               const std::vector<double>* share) {
   const int n = motion.frames(), J = motion.joint_count;
   const std::vector<Vec3> world = joint_positions(s, motion);
   for (int side = 0; side < 2; ++side) {
     const int heel = meter.feet.heel[side];
     std::vector<Vec3> heel_p(n);
     for (int f = 0; f < n; ++f) heel_p[f] = world[static_cast<size_t>(f) * J + heel];
-    const std::vector<Vec3> heel_c = pin_corrections(heel_p, meter.contact_height[side][0], params);
+    std::vector<Vec3> heel_c = pin_corrections(heel_p, meter.contact_height[side][0], params);
+    if (share)
+      for (int f = 0; f < n; ++f) heel_c[f] *= share[side][f];
     for (int f = 0; f < n; ++f)
       if (heel_c[f].squaredNorm() > 1e-12)
         solve_two_bone_ik(s, motion.root_positions[f], motion.pose(f), heel, heel_p[f] + heel_c[f]);

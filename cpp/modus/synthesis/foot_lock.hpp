@@ -4,6 +4,8 @@
 // when heel and toe pins disagreed: left for later.)
 #pragma once
 
+#include <vector>
+
 #include "modus/motion/foot_slide_meter.hpp"
 #include "modus/motion/motion.hpp"
 
@@ -14,7 +16,8 @@ struct FootLockParams {
   double max_correction_m = 0.06;  // a lock pulling further than this is let go (a pivoting foot)
 };
 
-void lock_feet(const Skeleton& skeleton, const FootSlideMeter& meter, Motion& motion,
-               const FootLockParams& params = {});
+// `share[side]`, when given, scales each frame's correction of that side's heel (0 none, 1 all).
+void lock_feet(const Skeleton& skeleton, const FootSlideMeter& meter, Motion& motion, const FootLockParams& params = {},
+               const std::vector<double>* share = nullptr);
 
 }  // namespace modus

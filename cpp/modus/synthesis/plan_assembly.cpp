@@ -1,19 +1,67 @@
 #include "modus/synthesis/plan_assembly.hpp"
 
+#include <algorithm>
+
+#include "modus/core/easing.hpp"
 #include "modus/synthesis/foot_lock.hpp"
 #include "modus/synthesis/motion_synthesis.hpp"
 
 namespace modus {
+namespace {
+
+// Rounds of locking the feet again with the corrections that pushed a leg in faded out.
+constexpr int kLockRounds = 3;
+
+// The joints a heel's lock turns (two-bone IK: thigh, knee, ankle) and the capsules that move
+// with them, per side.
+struct LegParts {
+  std::vector<int> joints, capsules;
+};
+
+LegParts leg_parts(const CharacterLibrary& c, Side side) {
+  LegParts p;
+  const LimbJoints& l = c.joints().limbs(side);
+  p.joints = {l.thigh, l.knee, l.ankle};
+  const Skeleton& s = c.skeleton();
+  for (size_t k = 0; k < c.body().capsules.size(); ++k)
+    if (on_chain(s, c.body().capsules[k].joint_a, l.thigh)) p.capsules.push_back(static_cast<int>(k));
+  return p;
+}
+
+// Per frame: does a leg capsule of `parts` touch a box of the scene or a door's leaf at its
+// angle of the frame?
+std::vector<char> leg_hits(const CharacterLibrary& c, const Scene& scene, const Motion& m,
+                           const std::vector<std::vector<double>>& door_angles, const LegParts& parts) {
+  const Skeleton& s = c.skeleton();
+  std::vector<Vec3> wp(s.size()), points;
+  std::vector<Quat> wr(s.size());
+  std::vector<Box> obstacles;
+  std::vector<char> hits(m.frames(), 0);
+  for (int f = 0; f < m.frames(); ++f) {
+    obstacles = scene.boxes;
+    for (size_t d = 0; d < scene.doors.size(); ++d) obstacles.push_back(scene.doors[d].leaf_box(door_angles[d][f]));
+    forward_kinematics(s, m.root_positions[f], m.pose(f), wp.data(), wr.data());
+    capsule_points(s, c.body(), wp.data(), wr.data(), points);
+    for (int k : parts.capsules)
+      for (const Box& b : obstacles)
+        if (capsule_touches(points[2 * k], points[2 * k + 1], c.body().capsules[k].radius, b)) hits[f] = 1;
+  }
+  return hits;
+}
+
+}  // namespace
 
 AssembledPlan assemble(const CharacterLibrary& character, const PlanResult& plan,
-                       const std::vector<const Skill*>& skills, const Task& task, int doors) {
+                       const std::vector<const Skill*>& skills, const Task& task, const Scene& scene) {
   AssembledPlan out;
   if (!plan.success) return out;
   SynthesizedMotion synthesized = synthesize_plan(character.database(), character.graph(), plan);
-  lock_feet(character.skeleton(), character.foot_slide_meter(), synthesized.motion);
+  const Motion unlocked = synthesized.motion;
+  const FootLockParams lock;
+  lock_feet(character.skeleton(), character.foot_slide_meter(), synthesized.motion, lock);
   // Layers (arm motions on top of walking, the doors they move) go on after the feet are locked.
   out.layered.motion = std::move(synthesized.motion);
-  out.layered.reset_layers(doors);
+  out.layered.reset_layers(static_cast<int>(scene.doors.size()));
   out.frame_modes.assign(out.layered.motion.frames(), task.start_mode);
   for (size_t s = 0; s < plan.steps.size(); ++s) {
     int first = 0, last = -1;
@@ -22,6 +70,33 @@ AssembledPlan assemble(const CharacterLibrary& character, const PlanResult& plan
     skills[plan.steps[s].skill]->superimpose(plan.steps[s], out.layered, first, last);
   }
   out.step_of_frame = std::move(synthesized.step_of_frame);
+
+  // Where a locked heel pushed a leg into the world that the data's leg kept clear of, the
+  // lock fades out (over its release frames on either side) and the feet are locked again.
+  Motion& m = out.layered.motion;
+  const int n = m.frames();
+  const LegParts parts[2] = {leg_parts(character, Side::Left), leg_parts(character, Side::Right)};
+  std::vector<double> share[2] = {std::vector<double>(n, 1.0), std::vector<double>(n, 1.0)};
+  const std::vector<char> hit_unlocked[2] = {leg_hits(character, scene, unlocked, out.layered.door_angles, parts[0]),
+                                             leg_hits(character, scene, unlocked, out.layered.door_angles, parts[1])};
+  for (int round = 0; round < kLockRounds; ++round) {
+    bool faded = false;
+    for (int side = 0; side < 2; ++side) {
+      const std::vector<char> hits = leg_hits(character, scene, m, out.layered.door_angles, parts[side]);
+      for (int f = 0; f < n; ++f) {
+        if (!hits[f] || hit_unlocked[side][f] || share[side][f] == 0.0) continue;
+        faded = true;
+        for (int g = std::max(0, f - lock.release_frames); g <= std::min(n - 1, f + lock.release_frames); ++g)
+          share[side][g] =
+              std::min(share[side][g], smoothstep(static_cast<double>(std::abs(g - f)) / lock.release_frames));
+      }
+    }
+    if (!faded) break;
+    for (int f = 0; f < n; ++f)
+      for (const LegParts& p : parts)
+        for (int j : p.joints) m.pose(f)[j] = unlocked.pose(f)[j];
+    lock_feet(character.skeleton(), character.foot_slide_meter(), m, lock, share);
+  }
   return out;
 }
 

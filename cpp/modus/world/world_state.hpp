@@ -58,15 +58,6 @@ class WorldStates {
     hash.word(static_cast<uint64_t>(states_[i].grasp.face));
     return hash.value();
   }
-  // Doors moved and let go in state i: their leaves stay where they are, so the search's
-  // heuristic may route around them (closed doors it treats as passable: a hand may open them).
-  std::vector<Box> settled_leaves(int i) const {
-    std::vector<Box> b;
-    for (size_t d = 0; d < scene_.doors.size(); ++d)
-      if (states_[i].door_angles[d] > 0.0 && states_[i].grasp.door != static_cast<int>(d))
-        b.push_back(scene_.doors[d].leaf_box(states_[i].door_angles[d]));
-    return b;
-  }
   // The scene's boxes and the door leaves as they stand in state i.
   const std::vector<Box>& obstacles(int i) {
     if (static_cast<int>(boxes_.size()) <= i) boxes_.resize(i + 1);

@@ -23,7 +23,7 @@ TEST_CASE("scene: shipped scenes load") {
   CHECK(o.query.start.pose.heading == Approx(kPi / 4));
   CHECK(o.query.start.graph_node == -1);  // the seed picks it
   CHECK_FALSE(o.task);                    // locomotion only
-  CHECK(test::load_scene("door").task->modes.size() == 5);
+  CHECK(test::load_scene("door").task->modes.size() == 4);
 }
 
 TEST_CASE("scene: a wall is a box from 'from' to 'to'") {

@@ -1,5 +1,6 @@
 // The paper's door scenarios (Figures 1 and 6) end to end: walk to the door, reach the handle,
 // open the door, let go, walk through.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -25,7 +26,15 @@ void solve_over_seeds(const std::string& name) {
     INFO(name << " seed " << seed << ": " << o.result.reason);
     if (!o.result.success) continue;
     solved++;
-    CHECK(o.modes == std::vector<std::string>{"locomotion", "reach", "open", "release", "through"});
+    // Walking, then one or more rounds of reach, open, let go, each walked on from: as tau allows.
+    REQUIRE(o.modes.size() >= 5);
+    CHECK(o.modes.front() == "locomotion");
+    CHECK(o.modes.back() == "locomotion");
+    const Task& task = *file.task;
+    for (size_t i = 1; i < o.modes.size(); ++i) {
+      const auto& allowed = task.next[task.mode_index(o.modes[i - 1])];
+      CHECK(std::find(allowed.begin(), allowed.end(), task.mode_index(o.modes[i])) != allowed.end());
+    }
     CHECK(o.collisions.frames_in_collision == 0);
     CHECK(o.collisions.self_collision_frames == 0);
     CHECK(o.contact_frames > 10);
@@ -36,18 +45,17 @@ void solve_over_seeds(const std::string& name) {
     CHECK(o.doors[0].angle_at_passage > deg_to_rad(10.0));
     CHECK(o.doors[0].max_angle >= o.doors[0].angle_at_passage);
     CHECK(o.doors[0].max_angle <= door.max_angle + 1e-9);
-    // The door track: closed until the hand holds it, never closing while held, left where let go.
+    // The door track: closed until a hand holds it, never closing, still while no hand holds it.
     const std::vector<double>& angle = o.door_angles[0];
-    int first_contact = -1, last_contact = -1;
-    for (int f = 0; f < static_cast<int>(o.contact.size()); ++f)
-      if (o.contact[f].door == 0) {
-        if (first_contact < 0) first_contact = f;
-        last_contact = f;
-      }
+    int first_contact = -1;
+    for (int f = 0; f < static_cast<int>(o.contact.size()) && first_contact < 0; ++f)
+      if (o.contact[f].door == 0) first_contact = f;
     REQUIRE(first_contact >= 0);
     for (int f = 0; f <= first_contact; ++f) CHECK(angle[f] == 0.0);
-    for (int f = first_contact + 1; f <= last_contact; ++f) CHECK(angle[f] >= angle[f - 1] - 1e-12);
-    for (size_t f = last_contact + 1; f < angle.size(); ++f) CHECK(angle[f] == angle[last_contact]);
+    for (size_t f = 1; f < angle.size(); ++f) {
+      CHECK(angle[f] >= angle[f - 1] - 1e-12);
+      if (o.contact[f].door != 0 && o.contact[f - 1].door != 0) CHECK(angle[f] == angle[f - 1]);
+    }
     // The summary says the same.
     const nlohmann::json j = plan_summary_json(o);
     CHECK(j["passed_doorway"] == true);
