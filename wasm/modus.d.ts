@@ -67,6 +67,7 @@ export interface DoorSummary {
   name: string; // "doors[0]", ...
   max_angle_deg: number; // the widest the door stood open
   angle_at_passage_deg: number | null; // its angle when the root crossed the doorway; null: never crossed
+  clearance_at_passage_m: number | null; // the body's smallest distance to the leaf while crossing; null: never crossed
   passed: boolean;
 }
 

@@ -143,6 +143,9 @@ nlohmann::json plan_summary_json(const PlanReport& o) {
         const double passage = d.angle_at_passage;
         doors.push_back({{"name", d.name},
                          {"max_angle_deg", round_to(rad_to_deg(d.max_angle), 3)},
+                         {"clearance_at_passage_m", std::isnan(d.clearance_at_passage)
+                                                        ? nlohmann::json()
+                                                        : nlohmann::json(round_to(d.clearance_at_passage, 4))},
                          {"angle_at_passage_deg",
                           std::isnan(passage) ? nlohmann::json() : nlohmann::json(round_to(rad_to_deg(passage), 3))},
                          {"passed", !std::isnan(passage)}});

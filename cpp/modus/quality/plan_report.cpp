@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "modus/body/self_collision.hpp"
+
 namespace modus {
 namespace {
 
@@ -21,21 +23,51 @@ void measure_contact(const Skeleton& sk, PlanReport& r) {
   }
 }
 
-// Per door: the widest it stood open and its angle when the root went through the doorway
-// (where the root changes sides within the door's width).
-DoorReport measure_door(const Door& door, const std::vector<double>& angle, const Motion& m) {
+// The frames a passage spans: the root within this of the doorway's plane, either side.
+constexpr double kPassageDepth = 0.5;
+
+// The body's smallest distance to the leaf at a frame.
+double leaf_clearance(const CharacterLibrary& c, const Motion& m, int f, const Box& leaf) {
+  const Skeleton& s = c.skeleton();
+  std::vector<Vec3> wp(s.size()), points;
+  std::vector<Quat> wr(s.size());
+  forward_kinematics(s, m.root_positions[f], m.pose(f), wp.data(), wr.data());
+  capsule_points(s, c.body(), wp.data(), wr.data(), points);
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < c.body().capsules.size(); ++k)
+    best = std::min(best, std::sqrt(segment_box_squared_distance(points[2 * k], points[2 * k + 1], leaf)) -
+                              c.body().capsules[k].radius);
+  return best;
+}
+
+// Per door: the widest it stood open, its angle when the root went through the doorway (where
+// the root changes sides within the door's width) and the body's clearance from the leaf then.
+DoorReport measure_door(const CharacterLibrary& c, const Door& door, const std::vector<double>& angle,
+                        const Motion& m) {
   DoorReport d;
   d.name = door.name;
   d.max_angle = *std::max_element(angle.begin(), angle.end());
-  d.angle_at_passage = std::numeric_limits<double>::quiet_NaN();
+  d.angle_at_passage = d.clearance_at_passage = std::numeric_limits<double>::quiet_NaN();
+  const Vec3 along = door.hinge_to_edge();
   for (int f = 1; f < m.frames(); ++f) {
     const double a = front_distance(door, m.root_positions[f - 1].x(), m.root_positions[f - 1].z());
     const double b = front_distance(door, m.root_positions[f].x(), m.root_positions[f].z());
     if ((a > 0.0) == (b > 0.0)) continue;
-    const Vec3 along = door.hinge_to_edge();
     const double offset =
         (m.root_positions[f].x() - door.center_x) * along.x() + (m.root_positions[f].z() - door.center_z) * along.z();
-    if (std::abs(offset) <= 0.5 * door.width) d.angle_at_passage = angle[f];
+    if (std::abs(offset) > 0.5 * door.width) continue;
+    d.angle_at_passage = angle[f];
+    // The crossing: back and on from here while the root stays near the doorway's plane.
+    double clearance = std::numeric_limits<double>::infinity();
+    auto near = [&](int g) {
+      return std::abs(front_distance(door, m.root_positions[g].x(), m.root_positions[g].z())) <= kPassageDepth;
+    };
+    for (int g = f; g >= 0 && near(g); --g)
+      clearance = std::min(clearance, leaf_clearance(c, m, g, door.leaf_box(angle[g])));
+    for (int g = f + 1; g < m.frames() && near(g); ++g)
+      clearance = std::min(clearance, leaf_clearance(c, m, g, door.leaf_box(angle[g])));
+    d.clearance_at_passage =
+        std::isnan(d.clearance_at_passage) ? clearance : std::min(d.clearance_at_passage, clearance);
   }
   return d;
 }
@@ -65,7 +97,8 @@ PlanReport evaluate(const CharacterLibrary& character, const Scene& scene, const
   }
   r.collisions = check_collisions(sk, character.joints(), character.body(), scene, m, r.door_angles);
   measure_contact(sk, r);
-  for (size_t d = 0; d < scene.doors.size(); ++d) r.doors.push_back(measure_door(scene.doors[d], r.door_angles[d], m));
+  for (size_t d = 0; d < scene.doors.size(); ++d)
+    r.doors.push_back(measure_door(character, scene.doors[d], r.door_angles[d], m));
   r.quality = measure_quality(sk, character.foot_slide_meter(), m);
   SlideTally source;
   const MotionGraph& graph = character.graph();

@@ -23,6 +23,10 @@ struct DoorReport {
   std::string name;
   double max_angle = 0.0;         // the widest it stood open, radians
   double angle_at_passage = 0.0;  // its angle when the root crossed the doorway; NaN when it never did
+  // The smallest distance from the body (any capsule) to the leaf over the frames the body
+  // crosses the doorway in (the root within kPassageDepth of its plane): how wide "opened wide
+  // enough" was. NaN when the body never crossed.
+  double clearance_at_passage = 0.0;
 };
 
 struct PlanReport {

@@ -45,6 +45,10 @@ void solve_over_seeds(const std::string& name) {
     CHECK(o.doors[0].angle_at_passage > deg_to_rad(10.0));
     CHECK(o.doors[0].max_angle >= o.doors[0].angle_at_passage);
     CHECK(o.doors[0].max_angle <= door.max_angle + 1e-9);
+    // The body kept clear of the leaf while it crossed: a clearance, measured.
+    REQUIRE(std::isfinite(o.doors[0].clearance_at_passage));
+    CHECK(o.doors[0].clearance_at_passage >= 0.0);
+    CHECK(o.doors[0].clearance_at_passage < 1.0);
     // The door track: closed until a hand holds it, never closing, still while no hand holds it.
     const std::vector<double>& angle = o.door_angles[0];
     int first_contact = -1;
