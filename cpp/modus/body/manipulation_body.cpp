@@ -60,7 +60,8 @@ bool ManipulationBody::collides(const Vec3& root, const Quat* pose, const std::v
   if (parts == Parts::AllButArm) {
     for (size_t c = 0; c < body_.capsules.size(); ++c)
       if (std::find(arm.begin(), arm.end(), static_cast<int>(c)) == arm.end() && hits(static_cast<int>(c))) return true;
-    return false;
+    // The free arm too: the torso's turn aside swings it against the hips and thighs.
+    return self_collision(body_, self_pairs_[1 - static_cast<int>(side)], points) >= 0;
   }
   for (int c : arm)
     if (hits(c)) return true;

@@ -36,7 +36,8 @@ class ManipulationBody {
     std::vector<Quat> rotations;
   };
   // True when the posture comes within `margin` of an obstacle: the arm's capsules (and then
-  // also when the arm goes into the body), or all the others (the body under an arm layer).
+  // also when the arm goes into the body), or all the others (the body under an arm layer, and
+  // then also when the other arm goes into the body).
   enum class Parts { Arm, AllButArm };
   bool collides(const Vec3& root, const Quat* pose, const std::vector<Box>& obstacles, double margin, Side side,
                 Scratch& scratch, Parts parts = Parts::Arm) const;
