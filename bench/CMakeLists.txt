@@ -1,15 +1,8 @@
 add_library(modus_bench_support STATIC bench_support.cpp)
 target_link_libraries(modus_bench_support PUBLIC modus_all)
 
-# The generated problem families the tests also use.
-add_library(modus_problems STATIC ${PROJECT_SOURCE_DIR}/tests/problems/door_family.cpp)
-target_include_directories(modus_problems PUBLIC ${PROJECT_SOURCE_DIR}/tests/problems)
-target_link_libraries(modus_problems PUBLIC modus_all)
-
-add_executable(modus_bench_doors door_family_main.cpp door_family_run.cpp)
+add_executable(modus_bench_doors door_family_main.cpp)
 target_link_libraries(modus_bench_doors PRIVATE modus_bench_support modus_problems)
-find_package(Threads REQUIRED)
-target_link_libraries(modus_bench_doors PRIVATE Threads::Threads)
 set_target_properties(modus_bench_doors PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 add_executable(modus_bench bench_main.cpp)

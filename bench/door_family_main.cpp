@@ -22,7 +22,9 @@ int main(int argc, char** argv) {
   const auto problems = modus::problems::door_family(count, seed);
   if (argc > 6)
     for (const auto& p : problems) std::ofstream(std::string(argv[6]) + "/" + p.name + ".json") << p.scene;
-  const auto outcomes = modus_bench::plan_door_family(session.character_library(), problems, limit, threads);
+  modus::PlanBudget budget;
+  budget.time_limit_s = limit;
+  const auto outcomes = modus::problems::plan_door_family(session.character_library(), problems, budget, threads);
   nlohmann::json rows = nlohmann::json::array();
   std::map<std::string, std::pair<int, int>> by_kind;
   std::vector<double> times;
@@ -51,6 +53,10 @@ int main(int argc, char** argv) {
                     {"skill_stats", s["skill_stats"]},
                     {"widest_deg", o.widest_deg},
                     {"collisions", s["collisions"]},
+                    {"self_collisions", s.value("self_collisions", 0)},
+                    {"goal_error_m", s["goal_error_m"]},
+                    {"hand_target_error_m", s.value("hand_target_error_m", 0.0)},
+                    {"contact_frames", s.value("contact_frames", 0)},
                     {"doors", s.value("doors", nlohmann::json())}});
   }
   nlohmann::json kinds;

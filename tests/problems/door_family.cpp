@@ -51,7 +51,8 @@ void add_wall(json& walls, const Placement& at, double z, std::vector<std::pair<
   auto piece = [&](double from, double to) {
     // A wall extends half its thickness past both ends: keep the doorway clear of it.
     const double a = from, b = to;
-    if (b - a > 0.05) walls.push_back({{"from", at.point(a, z)}, {"to", at.point(b, z)}, {"thickness", kWallThickness}});
+    if (b - a > 0.05)
+      walls.push_back({{"from", at.point(a, z)}, {"to", at.point(b, z)}, {"thickness", kWallThickness}});
   };
   for (const auto& [cx, width] : gaps) {
     piece(x, cx - width / 2 - kWallThickness / 2);
@@ -129,8 +130,8 @@ std::vector<DoorProblem> door_family(int count, uint64_t seed) {
                            (p.hinge_right ? "right" : "left") + ")";
     json walls = json::array(), doors = json::array(), boxes = json::array();
     std::vector<Keepout> keep;
-    doors.push_back(door_json(at, 0.0, 0.0, p.width, p.handle_height, p.handle_offset, p.pull, p.hinge_right,
-                              rng.uniform() < 0.5));
+    doors.push_back(
+        door_json(at, 0.0, 0.0, p.width, p.handle_height, p.handle_offset, p.pull, p.hinge_right, rng.uniform() < 0.5));
     double far_z = 0.0;  // the last wall before the goal
     if (p.layout == "two doors") {
       // A small room: a second wall 2.6-3.4 m on, its door anywhere along it within 1 m.
