@@ -7,6 +7,7 @@
 //
 // Hidden from the default run (a minute and a half natively, far longer under the sanitizers);
 // tests/CMakeLists.txt runs it in the native build as the test "door_family".
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <iostream>
 #include <map>
@@ -19,7 +20,7 @@ using namespace modus;
 namespace {
 
 // The bars. The issue asks for 90% overall and 80% in every class; the planner is not there
-// yet (53-55 of 60 at the time of writing, push and pull alike, width 0.8 m the weakest), so
+// yet (53 of 60 at the time of writing, push and pull alike, width 0.8 m the weakest), so
 // these guard what it does against regressions and are raised as it improves.
 constexpr double kOverallBar = 0.85;
 constexpr double kClassBar = 0.70;
@@ -44,6 +45,14 @@ TEST_CASE("the door family is solved at the bar, every solution sound", "[.][fam
     const bool ok = s["success"] == true;
     if (ok) {
       solved++;
+      // Modes in an order the task's tau allows.
+      const Task task = *test::parse_scene(p.scene, p.name).task;
+      const auto& modes = s["modes"];
+      CHECK(modes.front() == "locomotion");
+      for (size_t i = 1; i < modes.size(); ++i) {
+        const auto& allowed = task.next[task.mode_index(modes[i - 1])];
+        CHECK(std::find(allowed.begin(), allowed.end(), task.mode_index(modes[i])) != allowed.end());
+      }
       CHECK(s["collisions"] == 0);
       CHECK(s["self_collisions"] == 0);
       CHECK(s["goal_error_m"].get<double>() <= 0.3 + 1e-9);  // the family's goal radius
@@ -56,7 +65,8 @@ TEST_CASE("the door family is solved at the bar, every solution sound", "[.][fam
       }
     }
     for (const std::string& c :
-         {std::string(p.pull ? "pull" : "push"), "width " + std::to_string(p.width).substr(0, 3), p.layout}) {
+         {std::string(p.pull ? "pull" : "push"), std::string(p.hinge_right ? "hinge right" : "hinge left"),
+          "width " + std::to_string(p.width).substr(0, 3), p.layout}) {
       by_class[c].first += ok;
       by_class[c].second++;
     }
